@@ -41,6 +41,7 @@ from hqcert.errors import AnalysisError, InputError
 from hqcert.metrics import manoeuvres
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes
+from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
 from hqcert.model.load import Aircraft, load_model
 from hqcert.resources import data_dir
 
@@ -59,20 +60,20 @@ def response_type(aircraft: Aircraft, axis: str) -> str:
 
 
 def unstable_reason(condition_modes: tuple[Mode, ...]) -> str | None:
-    """Why frequency-domain metrics of a closed loop are not meaningful, or None when stable.
+    """Why the metrics of a closed loop are not meaningful, or None when it is stable.
 
-    A mode counts as unstable when its real part exceeds 1e-9·max(1, ωn) 1/s (neutral modes
-    such as the heading of a rate-command yaw axis are not unstable).
+    The rule of :mod:`hqcert.metrics.stability` on the modes (the Padé-closed loop's
+    eigenvalues).
     """
-    unstable = [m for m in condition_modes if m.real > 1e-9 * max(1.0, m.omega_n_rad_s)]
+    poles = np.array([complex(m.real, m.imag) for m in condition_modes], dtype=complex)
+    unstable = [m for m, bad in zip(condition_modes, unstable_poles(poles), strict=True) if bad]
     if not unstable:
         return None
     worst = max(unstable, key=lambda m: m.real)
     states = ", ".join(name for name, _ in worst.dominant_states) or "-"
     return (
-        f"closed loop unstable: {len(unstable)} mode(s) with positive real part, worst "
-        f"λ = {worst.real:.3g}{worst.imag:+.3g}j 1/s (dominant states {states}); "
-        "metrics are not meaningful"
+        f"{UNSTABLE_TEXT} ({len(unstable)} mode(s) with positive real part, worst "
+        f"λ = {worst.real:.3g}{worst.imag:+.3g}j 1/s, dominant states {states})"
     )
 
 

@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from hqcert.criteria.frequency_fidelity import muad_check
-from hqcert.criteria.library import CriteriaLibrary, levels
+from hqcert.criteria.library import LEVEL_UNDEFINED, CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
 from hqcert.errors import InputError
 from hqcert.metrics.analytic import ATTITUDE_AXES
@@ -431,9 +431,13 @@ def _check_probability(check, library, frame, tracked, design, spec) -> CheckPro
     if isinstance(columns, str):
         return CheckProbability(check.id, "none", None, None, None, None, (), columns)
     criterion = library.get(check.criterion)
-    values = {q: frame[columns[q]].to_numpy() for q in criterion.inputs}
-    sampled = levels(criterion, values)
-    stats = level_probabilities(sampled, spec.convergence_half_width)
+    unstable = frame["unstable"].to_numpy(dtype=bool)
+    values = {
+        q: np.where(unstable, np.nan, frame[columns[q]].to_numpy(dtype=float))
+        for q in criterion.inputs
+    }
+    sampled = sampled_levels(criterion, values, unstable)
+    stats = level_probabilities(sampled, spec.convergence_half_width, unstable)
     at_least = stats.at_least[str(check.required_level)]
     drivers = _drivers(design, sampled, values)
     source = "linear model" + (" heave fit" if check.metric == "heave" else "")
@@ -447,6 +451,25 @@ def _check_probability(check, library, frame, tracked, design, spec) -> CheckPro
         drivers,
         None,
     )
+
+
+def sampled_levels(criterion, values: dict, unstable: np.ndarray) -> np.ndarray:
+    """Per-sample Level codes of a check: the criterion's Level of each stable sample, no Level
+    (:data:`~hqcert.criteria.library.LEVEL_UNDEFINED`) for a sample whose closed loop is
+    unstable (the rule of :mod:`hqcert.metrics.stability`), whatever its metric values.
+
+    Parameters
+    ----------
+    criterion : Criterion
+    values : dict of str to numpy.ndarray
+        The criterion's inputs per sample, shape (n,) each.
+    unstable : numpy.ndarray of bool, shape (n,)
+
+    Returns
+    -------
+    numpy.ndarray of int8, shape (n,)
+    """
+    return np.where(unstable, LEVEL_UNDEFINED, levels(criterion, values)).astype(np.int8)
 
 
 def _drivers(design, sampled: np.ndarray, values: dict) -> tuple[tuple[str, float], ...]:

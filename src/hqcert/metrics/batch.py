@@ -40,12 +40,10 @@ from hqcert.metrics._channels import ChannelModel, Structure, needed_entries
 from hqcert.metrics.analytic import ATTITUDE_AXES
 from hqcert.metrics.bandwidth import RESPONSE_TYPES, _band
 from hqcert.metrics.modes import REAL_TOLERANCE
+from hqcert.metrics.stability import unstable_poles
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import positive_float
 
-#: A sample is flagged unstable when an eigenvalue has a real part above this [1/s]; neutral
-#: modes (heading, position and other pure integrators, ``Re λ = 0``) are not unstable.
-UNSTABLE_REAL_PART_1_S = 1e-6
 #: Samples per internal chunk (one channel model, crossings refined together).
 CHUNK = 256
 #: Samples per evaluation on the frequency grid (about 0.6 MB a sample: stays in cache).
@@ -443,6 +441,6 @@ class _Plan:
             codes[f"mode.{i}.zeta"][omega_n == 0.0] = R.MODE_ZERO
         values["max_real_part_1_s"] = self.spectrum_max
         codes["max_real_part_1_s"] = np.zeros(n_s, dtype=np.uint8)
-        values["unstable"] = self.spectrum_max > UNSTABLE_REAL_PART_1_S
+        values["unstable"] = unstable_poles(self.spectrum_max)
         codes["unstable"] = np.zeros(n_s, dtype=np.uint8)
         return values, codes, {"heave_fast": self.heave_fast}

@@ -36,12 +36,11 @@ import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
 from hqcert.errors import InputError
+from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
 from hqcert.model.linear import LinearModel
 from hqcert.validation import finite_float
 
 DRB_LEVEL_DB = -3.0
-STABILITY_TOLERANCE_1_S = 1e-6
-"""Largest real part of a closed-loop pole taken as stable (neutral heading and position)."""
 AXIS_CHANNELS = {
     "pitch": ("sensor:theta", "sensor:q"),
     "roll": ("sensor:phi", "sensor:p"),
@@ -293,22 +292,28 @@ def sensor_sensitivity(model: LinearModel, attitude: str, rate: str | None = Non
 
 
 def attitude_disturbance_rejection(
-    model: LinearModel, axis: str, *, check_stability: bool = True, **options
+    model: LinearModel,
+    axis: str,
+    *,
+    check_stability: bool = True,
+    pade_order: int = 3,
+    **options,
 ) -> DisturbanceRejection:
     """DRB and DRP of the pitch or roll attitude loop of a closed-loop model.
 
     The sensitivity is meaningful only for a stable closed loop: with ``check_stability`` the
-    eigenvalues of the Padé-closed model (order 5) are checked first, and for an unstable loop
-    DRB and DRP are None with the reason. ``options`` are passed to
-    :func:`disturbance_rejection` (``band_rad_s``, ``n_grid``).
+    rule of :mod:`hqcert.metrics.stability` is applied first to the eigenvalues of the model
+    Padé-closed at ``pade_order``, and for an unstable loop DRB and DRP are None with the
+    reason. ``options`` are passed to :func:`disturbance_rejection` (``band_rad_s``,
+    ``n_grid``).
     """
     if axis not in AXIS_CHANNELS:
         raise InputError(f"axis must be one of {tuple(AXIS_CHANNELS)}, got {axis!r}", field="axis")
     result = disturbance_rejection(sensor_sensitivity(model, *AXIS_CHANNELS[axis]), **options)
     if check_stability and model.A.shape[0]:
-        poles = np.linalg.eigvals(np.asarray(model.rational(5).A))
+        poles = np.linalg.eigvals(np.asarray(model.rational(pade_order).A))
         worst = poles[np.argmax(poles.real)]
-        if worst.real > STABILITY_TOLERANCE_1_S:
+        if unstable_poles(worst):
             return dataclasses.replace(
                 result,
                 drb_rad_s=None,
@@ -316,7 +321,7 @@ def attitude_disturbance_rejection(
                 drp_frequency_rad_s=None,
                 drp_at_band_edge=False,
                 reason=(
-                    f"closed loop unstable (pole {worst.real:.4g} {worst.imag:+.4g}j 1/s): the "
+                    f"{UNSTABLE_TEXT} (pole {worst.real:.4g} {worst.imag:+.4g}j 1/s): the "
                     "disturbance response has no steady-state meaning; DRB and DRP undefined"
                 ),
             )

@@ -259,6 +259,11 @@ _LEVEL_STYLE = {
     LEVEL_UNDEFINED: ("undefined", "#868e96"),
 }
 _LEVEL_KEYS = (("1", 1), ("2", 2), ("3", 3), ("worse", LEVEL_WORSE), ("undefined", LEVEL_UNDEFINED))
+#: The bars of the Level probabilities: the Level codes and the unstable samples (no Level).
+_BAR_STYLE = (
+    *((key, *_LEVEL_STYLE[code]) for key, code in _LEVEL_KEYS),
+    ("unstable", "closed loop unstable", "#212529"),
+)
 
 
 def thin(n: int, max_points: int = CLOUD_MAX_POINTS) -> np.ndarray:
@@ -448,15 +453,17 @@ def level_probability_svg(
     ----------
     rows : sequence of (str, dict, int, float)
         Per check: its id, its ``probabilities`` (``level``: ``"1"``, ``"2"``, ``"3"``,
-        ``"worse"``, ``"undefined"``; ``at_least``: ``"1"``, ``"2"``, ``"3"``; each with ``p``
-        and ``ci95``), the required Level and the required confidence (probability, 0–1).
+        ``"worse"``, ``"undefined"``, ``"unstable"``; ``at_least``: ``"1"``, ``"2"``, ``"3"``;
+        each with ``p`` and ``ci95``), the required Level and the required confidence
+        (probability, 0–1).
 
     Returns
     -------
     str
         The inline SVG element: one bar per check (top to bottom in ``rows`` order) split into
-        P(Level 1), P(Level 2), P(Level 3), P(worse), P(undefined); a black error bar at
-        P(Level ≤ required) spanning its 95 % Wilson interval; a dashed tick at the confidence.
+        P(Level 1), P(Level 2), P(Level 3), P(worse), P(undefined), P(unstable); a black error
+        bar at P(Level ≤ required) spanning its 95 % Wilson interval; a dashed tick at the
+        confidence.
     """
     with matplotlib.rc_context(_RC):
         fig = Figure(figsize=(6.4, 0.9 + 0.32 * max(len(rows), 1)))
@@ -464,14 +471,13 @@ def level_probability_svg(
         y = np.arange(len(rows))[::-1].astype(float)
         shares = np.array(
             [
-                [probabilities["level"][key]["p"] for key, _ in _LEVEL_KEYS]
+                [probabilities["level"][key]["p"] for key, *_ in _BAR_STYLE]
                 for _, probabilities, _, _ in rows
             ],
             dtype=float,
-        ).reshape(len(rows), len(_LEVEL_KEYS))
+        ).reshape(len(rows), len(_BAR_STYLE))
         left = np.zeros(len(rows))
-        for j, (_, code) in enumerate(_LEVEL_KEYS):
-            label, color = _LEVEL_STYLE[code]
+        for j, (_, label, color) in enumerate(_BAR_STYLE):
             ax.barh(y, shares[:, j], left=left, height=0.6, color=color, label=label)
             left = left + shares[:, j]
         for yi, (_, probabilities, required, confidence) in zip(y, rows, strict=True):
@@ -496,7 +502,7 @@ def level_probability_svg(
         ax.grid(axis="y", visible=False)
         ax.legend(
             fontsize=6,
-            ncol=5,
+            ncol=6,
             loc="lower center",
             bbox_to_anchor=(0.5, 1.0),
             frameon=False,

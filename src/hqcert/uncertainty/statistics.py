@@ -63,9 +63,12 @@ def probability(mask: np.ndarray) -> Probability:
 
 @dataclass(frozen=True)
 class LevelProbabilities:
-    """P(Level 1, 2, 3, worse than 3, undefined) of one criterion over the samples.
+    """P(Level 1, 2, 3, worse than 3, undefined, unstable) of one criterion over the samples.
 
-    ``at_least`` holds P(Level ≤ k) for k = 1, 2, 3 (at least as good as Level k);
+    ``level`` partitions the samples: ``"undefined"`` counts the stable samples with no Level
+    (undefined metric, outside the criterion's range), ``"unstable"`` the samples whose closed
+    loop is unstable (no Level either). ``at_least`` holds P(Level ≤ k) for k = 1, 2, 3 (at
+    least as good as Level k; a sample with no Level meets none, and stays in the denominator);
     ``history`` the running P(Level 1) at :data:`HISTORY_FRACTIONS` of the samples;
     ``converged`` whether every interval half-width is within the study's tolerance.
     """
@@ -86,15 +89,33 @@ class LevelProbabilities:
         }
 
 
-def level_probabilities(levels: np.ndarray, half_width_tolerance: float) -> LevelProbabilities:
+def level_probabilities(
+    levels: np.ndarray, half_width_tolerance: float, unstable: np.ndarray | None = None
+) -> LevelProbabilities:
     """Level probabilities of per-sample Level codes (see :func:`hqcert.criteria.library.levels`).
 
-    Convergence rule: every reported probability's 95 % Wilson half-width is at most
-    ``half_width_tolerance``.
+    Parameters
+    ----------
+    levels : numpy.ndarray of int, shape (n,)
+        Per-sample Level codes; an unstable sample has :data:`LEVEL_UNDEFINED` (no Level).
+    half_width_tolerance : float
+        Convergence rule: every reported probability's 95 % Wilson half-width is at most this.
+    unstable : numpy.ndarray of bool, shape (n,), optional
+        Samples whose closed loop is unstable (default: none).
+
+    Raises
+    ------
+    ValueError
+        An unstable sample with a Level.
     """
     levels = np.asarray(levels)
-    names = {"1": 1, "2": 2, "3": 3, "worse": LEVEL_WORSE, "undefined": LEVEL_UNDEFINED}
+    unstable = np.zeros(levels.shape, bool) if unstable is None else np.asarray(unstable, bool)
+    if np.any(unstable & (levels != LEVEL_UNDEFINED)):
+        raise ValueError("an unstable sample has a Level; it must have none")
+    names = {"1": 1, "2": 2, "3": 3, "worse": LEVEL_WORSE}
     level = {name: probability(levels == code) for name, code in names.items()}
+    level["undefined"] = probability((levels == LEVEL_UNDEFINED) & ~unstable)
+    level["unstable"] = probability(unstable)
     defined = levels != LEVEL_UNDEFINED
     at_least = {str(k): probability(defined & (levels <= k)) for k in (1, 2, 3)}
     n = levels.size
