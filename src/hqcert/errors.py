@@ -29,3 +29,18 @@ class InputError(Exception):
 
 class AnalysisError(Exception):
     """A run that cannot produce a result (e.g. an unstable model where stability is required)."""
+
+
+def clip(text: str, limit: int = 120) -> str:
+    """``text`` on one line, cut to ``limit`` characters (an ellipsis marks the cut)."""
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 1] + "…"
+
+
+def token(value: object, limit: int = 40) -> str:
+    """``value`` as it may appear in a message: its repr, cut to ``limit`` characters.
+
+    Messages name the offending token and never echo more of an input than that (a line of a
+    file can be a secret or a megabyte long).
+    """
+    return clip(repr(value), limit)

@@ -1,9 +1,15 @@
-"""Checks of numeric arguments shared by the metric functions (InputError naming the field)."""
+"""Checks of numeric arguments and settings (InputError naming the field).
+
+The metric functions, the Python API and the command-line options all check their values here,
+so that a domain (a range, finiteness, a probability, a count) is stated once.
+"""
 
 from __future__ import annotations
 
 import difflib
 import math
+import os
+from datetime import UTC, datetime
 
 import numpy as np
 
@@ -27,6 +33,92 @@ def positive_float(value, field: str, *, allow_zero: bool = False) -> float:
     if number < 0.0 or (number == 0.0 and not allow_zero):
         raise InputError(f"must be {'>=' if allow_zero else '>'} 0, got {number:g}", field=field)
     return number
+
+
+def bounded_float(
+    value,
+    field: str,
+    *,
+    low: float | None = None,
+    high: float | None = None,
+    open_low: bool = False,
+    open_high: bool = False,
+) -> float:
+    """``value`` as a finite float inside ``[low, high]`` (ends open on request).
+
+    Parameters
+    ----------
+    value : object
+        The value to check.
+    field : str
+        Its name, for the message (e.g. ``"--altitude-m"``).
+    low, high : float, optional
+        Bounds; None leaves that side unbounded.
+    open_low, open_high : bool
+        Exclude the bound itself.
+
+    Returns
+    -------
+    float
+        The value.
+    """
+    number = finite_float(value, field)
+    below = low is not None and (number < low or (open_low and number == low))
+    above = high is not None and (number > high or (open_high and number == high))
+    if below or above:
+        left = "(" if open_low else "["
+        right = ")" if open_high else "]"
+        lo = "-inf" if low is None else f"{low:g}"
+        hi = "inf" if high is None else f"{high:g}"
+        raise InputError(f"must be within {left}{lo}, {hi}{right}, got {number:g}", field=field)
+    return number
+
+
+def probability(value, field: str) -> float:
+    """``value`` as a probability strictly between 0 and 1 (a confidence, a significance)."""
+    return bounded_float(value, field, low=0.0, high=1.0, open_low=True, open_high=True)
+
+
+def count(value, field: str, *, low: int = 0, high: int | None = None) -> int:
+    """``value`` as an integer within ``[low, high]`` (booleans and fractions refused)."""
+    if isinstance(value, bool):
+        raise InputError(f"must be an integer, got {value!r}", field=field)
+    try:
+        number = int(value)
+        exact = number == float(value) if not isinstance(value, str) else True
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"must be an integer, got {value!r}", field=field) from None
+    if not exact:
+        raise InputError(f"must be an integer, got {value!r}", field=field)
+    if number < low or (high is not None and number > high):
+        top = "" if high is None else f"..{high}"
+        raise InputError(
+            f"must be an integer in {low}{top}" + ("" if top else " or more") + f", got {number}",
+            field=field,
+        )
+    return number
+
+
+def source_date() -> datetime | None:
+    """``SOURCE_DATE_EPOCH`` (reproducible-build time) as an aware UTC datetime, None if unset.
+
+    Raises
+    ------
+    InputError
+        When the variable is set but is not a whole number of seconds within the dates a
+        computer can show (years 1..9999).
+    """
+    text = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    if not text:
+        return None
+    try:
+        return datetime.fromtimestamp(int(text), UTC)
+    except (ValueError, OverflowError, OSError):
+        shown = text if len(text) <= 24 else text[:24] + "…"
+        raise InputError(
+            f"must be whole seconds since 1970-01-01 UTC, got {shown!r}",
+            field="SOURCE_DATE_EPOCH",
+        ) from None
 
 
 def finite_vector(values, field: str) -> np.ndarray:

@@ -35,6 +35,7 @@ import numpy as np
 
 from hqcert.atomic import write_text_atomic
 from hqcert.errors import InputError
+from hqcert.reading import input_file, read_text
 
 CSV_LOAD_COLUMNS = ("time_s", "fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm")
 CSV_FRAME_COLUMNS = tuple(f"r{i}{j}" for i in (1, 2, 3) for j in (1, 2, 3))
@@ -230,12 +231,7 @@ def read_dust_integral_loads(path: str | Path) -> LoadHistory:
         non-monotonic time.
     """
     file = Path(path)
-    try:
-        text = file.read_text(encoding="utf-8", errors="strict")
-    except FileNotFoundError:
-        raise InputError("load file not found", file=file) from None
-    except (IsADirectoryError, UnicodeDecodeError, PermissionError) as exc:
-        raise InputError(f"cannot read load file ({exc.__class__.__name__})", file=file) from None
+    text = read_text(file, "load file")
     components: tuple[str, ...] = ()
     reference = ""
     rows: list[list[str]] = []
@@ -358,11 +354,9 @@ def read_csv_loads(path: str | Path) -> LoadHistory:
     """
     import pandas as pd
 
-    file = Path(path)
+    file = input_file(path, "load file")
     try:
         frame = pd.read_csv(file, comment="#", skipinitialspace=True)
-    except FileNotFoundError:
-        raise InputError("load file not found", file=file) from None
     except (
         pd.errors.ParserError,
         pd.errors.EmptyDataError,
@@ -448,9 +442,7 @@ def read_hdf5_loads(path: str | Path, group: str = "/") -> LoadHistory:
         Missing file, group or dataset, wrong shapes, NaN, non-monotonic time.
     """
     h5py = _h5py()
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("load file not found", file=file)
+    file = input_file(path, "load file")
     try:
         with h5py.File(file, "r") as handle:
             if group not in handle:
@@ -460,7 +452,7 @@ def read_hdf5_loads(path: str | Path, group: str = "/") -> LoadHistory:
             if missing:
                 raise InputError(f"missing datasets {missing}; found {sorted(node)}", file=file)
             data = {
-                k: np.asarray(node[k][()], dtype=float)
+                k: _numeric_dataset(h5py, node[k], k, file)
                 for k in node
                 if k in ("time_s", "force_n", "moment_nm", "frame_rotation", "frame_offset_m")
             }
@@ -509,6 +501,19 @@ def write_hdf5_loads(path: str | Path, history: LoadHistory, group: str = "/") -
         Path(tmp).unlink(missing_ok=True)
         raise
     return target
+
+
+def _numeric_dataset(h5py, item, name: str, file: Path) -> np.ndarray:
+    """An HDF5 dataset as a float array; InputError for a group or a non-numeric dataset."""
+    if not isinstance(item, h5py.Dataset):
+        raise InputError("is a group, expected a numeric dataset", file=file, field=name)
+    if item.dtype.kind not in "biuf":
+        raise InputError(
+            f"dataset of kind {item.dtype.kind!r} ({item.dtype}), expected numbers",
+            file=file,
+            field=name,
+        )
+    return np.asarray(item[()], dtype=float)
 
 
 def read_loads(path: str | Path) -> LoadHistory:

@@ -39,6 +39,7 @@ import pydantic
 from pydantic import BaseModel, ConfigDict, Field
 
 from hqcert.errors import InputError
+from hqcert.reading import read_yaml
 
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -300,21 +301,8 @@ def load_run_set(path: str | Path) -> dict[Path, RunDescription]:
         Malformed YAML, unknown or invalid fields (named ``runs.<i>.<field>``), a run without
         ``file``, a file listed twice.
     """
-    import yaml
-
     file = Path(path)
-    try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError("run description not found", file=file) from None
-    except (IsADirectoryError, UnicodeDecodeError, PermissionError) as exc:
-        raise InputError(
-            f"cannot read run description ({exc.__class__.__name__})", file=file
-        ) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark else ""
-        raise InputError(f"malformed YAML{where}", file=file) from None
+    data = read_yaml(file, "run description")
     if not isinstance(data, dict):
         raise InputError("expected a mapping at the top level", file=file)
     folder = file.resolve().parent

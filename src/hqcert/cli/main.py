@@ -1,20 +1,23 @@
 """The ``hqcert`` command line.
 
 Exit codes: 0 success (every gated check passed), 1 a gated check failed, 2 bad input or a run
-that cannot produce a result. Errors print one line; ``--debug`` shows the traceback.
+that cannot produce a result, 3 an internal error (a defect of hqcert, never a verdict on the
+aircraft), 130 interrupted (Ctrl-C or SIGTERM). Errors print one line; ``--debug`` shows the
+traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from pathlib import Path
 
 from hqcert import __version__
 from hqcert.errors import AnalysisError, InputError
 
-EXIT_OK, EXIT_FAILED_CHECK, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_OK, EXIT_FAILED_CHECK, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
 def _numbers(text: str) -> list[float]:
@@ -167,10 +170,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the console script; returns the exit code."""
+    """Entry point of the console script; returns the exit code.
+
+    Bad input (:class:`~hqcert.errors.InputError`, :class:`~hqcert.errors.AnalysisError`, an
+    unreadable or unwritable file) gives one line and 2; anything unexpected gives one
+    "internal error" line with the ``--debug`` hint and 3, never 1 (which means a gated check
+    failed); Ctrl-C or SIGTERM give one line and 130.
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
+    previous = _terminate_as_interrupt()
     try:
+        from hqcert.validation import source_date
+
+        source_date()  # a malformed SOURCE_DATE_EPOCH is refused before any work
         if args.command == "derivatives":
             from hqcert.cli import derivatives
 
@@ -179,11 +192,67 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # output piped into a reader that stopped early
         sys.stderr.close()
         return EXIT_OK
+    except KeyboardInterrupt:
+        if args.debug:
+            raise
+        _error(_interrupted_line(args))
+        return EXIT_INTERRUPTED
     except (InputError, AnalysisError) as exc:
         if args.debug:
             raise
-        print(f"hqcert: error: {exc}", file=sys.stderr)
+        _error(f"error: {exc}")
         return EXIT_BAD_INPUT
+    except OSError as exc:
+        if args.debug:
+            raise
+        _error(f"error: {_os_error_line(exc)}")
+        return EXIT_BAD_INPUT
+    except Exception as exc:  # every other error is a defect of hqcert, reported as one
+        if args.debug:
+            raise
+        first = (str(exc).splitlines() or [""])[0][:200]
+        _error(
+            f"internal error: {type(exc).__name__}: {first} "
+            "(this is a defect of hqcert, not a check result; rerun with --debug for the "
+            "traceback)"
+        )
+        return EXIT_INTERNAL
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _error(line: str) -> None:
+    print(f"hqcert: {line}", file=sys.stderr)
+
+
+def _os_error_line(exc: OSError) -> str:
+    """``cannot write out/x.csv: Permission denied`` from an OSError."""
+    reason = exc.strerror or type(exc).__name__
+    return f"{exc.filename}: {reason}" if exc.filename else reason
+
+
+def _interrupted_line(args) -> str:
+    """The one line printed on Ctrl-C: nothing was written; where finished batches are kept."""
+    store = getattr(args, "resume", None)
+    if store:
+        return (
+            f"interrupted; no report written; the finished Monte Carlo batches are kept: "
+            f"rerun with --resume {store} to continue"
+        )
+    return "interrupted; no output written"
+
+
+def _terminate_as_interrupt():
+    """Handle SIGTERM as Ctrl-C (same message, exit 130, outputs untouched); the old handler."""
+
+    def _raise(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        return signal.signal(signal.SIGTERM, _raise)
+    except ValueError:  # not the main thread: leave signals alone
+        return None
 
 
 def _cmd_assess(args) -> int:

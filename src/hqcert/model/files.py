@@ -1,4 +1,7 @@
-"""Reading YAML and CSV input files with errors that name the file and the field."""
+"""Validating YAML input files against their schemas, and reading CSV tables.
+
+Files are opened and parsed by :mod:`hqcert.reading` (the safe input layer).
+"""
 
 from __future__ import annotations
 
@@ -8,29 +11,13 @@ from typing import Any, TypeVar
 import numpy as np
 import pandas as pd
 import pydantic
-import yaml
 
 from hqcert.errors import InputError
+from hqcert.reading import input_file, line_of, read_yaml
+
+__all__ = ["read_csv_table", "read_yaml", "validate", "validation_error_to_input_error"]
 
 ModelT = TypeVar("ModelT", bound=pydantic.BaseModel)
-
-
-def read_yaml(path: str | Path) -> Any:
-    """Parse a YAML file; :class:`InputError` naming the file and line when it is malformed."""
-    file = Path(path)
-    try:
-        text = file.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError("file not found", file=file) from None
-    except (IsADirectoryError, UnicodeDecodeError, PermissionError) as exc:
-        raise InputError(f"cannot read file ({exc.__class__.__name__})", file=file) from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise InputError(f"malformed YAML{where}: {problem}", file=file) from None
 
 
 def validate(
@@ -56,18 +43,29 @@ def validate(
     try:
         return schema.model_validate(data, context=context)
     except pydantic.ValidationError as exc:
-        raise validation_error_to_input_error(exc, file) from None
+        raise validation_error_to_input_error(exc, file, data) from None
 
 
-def validation_error_to_input_error(exc: pydantic.ValidationError, file: str | Path) -> InputError:
-    """Turn the first pydantic error into a one-line :class:`InputError`."""
-    first = exc.errors()[0]
-    field = ".".join(str(part) for part in first["loc"]) or None
-    message = first["msg"]
+def validation_error_to_input_error(
+    exc: pydantic.ValidationError, file: str | Path, data: Any = None
+) -> InputError:
+    """Turn the first pydantic error into a one-line :class:`InputError`.
+
+    The field path is named, with its line when ``data`` came from
+    :func:`hqcert.reading.read_yaml`; the message never echoes more than a short token.
+    """
+    first = exc.errors(include_url=False, include_input=False)[0]
+    loc = tuple(first["loc"])
+    field = ".".join(str(part) for part in loc) or None
+    message = " ".join(first["msg"].split())
     if first["type"] == "extra_forbidden":
         message = "unknown key"
+    if len(message) > 160:
+        message = message[:159] + "…"
+    line = line_of(data, loc)
+    where = f" (line {line})" if line else ""
     extra = f" (and {exc.error_count() - 1} more errors)" if exc.error_count() > 1 else ""
-    return InputError(message + extra, file=file, field=field)
+    return InputError(message + where + extra, file=file, field=field)
 
 
 def read_csv_table(
@@ -84,10 +82,9 @@ def read_csv_table(
     text_columns : tuple of str
         Columns kept as text (e.g. names); every other column must be numeric.
     """
+    input_file(path, "table file")
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True)
-    except FileNotFoundError:
-        raise InputError("table file not found", file=path) from None
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise InputError(f"malformed CSV: {str(exc).splitlines()[0]}", file=path) from None
     frame.columns = [str(c).strip() for c in frame.columns]

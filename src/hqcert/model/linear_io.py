@@ -42,9 +42,10 @@ from pydantic import ConfigDict, Field
 from pydantic_core import PydanticCustomError
 
 from hqcert.atomic import write_bytes_atomic, write_text_atomic
-from hqcert.errors import InputError
+from hqcert.errors import InputError, clip
 from hqcert.model.files import read_yaml, validate
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
+from hqcert.reading import input_file
 
 YAML_SUFFIXES = (".yaml", ".yml")
 MAT_SUFFIX = ".mat"
@@ -308,12 +309,7 @@ def _mat_variables(model: LinearModel) -> dict[str, Any]:
 
 
 def _load_mat(file: Path) -> LinearModel:
-    try:
-        content = file.read_bytes()
-    except FileNotFoundError:
-        raise InputError("file not found", file=file) from None
-    except (IsADirectoryError, PermissionError) as exc:
-        raise InputError(f"cannot read file ({exc.__class__.__name__})", file=file) from None
+    content = input_file(file, "MATLAB file").read_bytes()
     try:
         data = scipy.io.loadmat(io.BytesIO(content))
     except NotImplementedError:
@@ -321,7 +317,7 @@ def _load_mat(file: Path) -> LinearModel:
             "MATLAB v7.3 (HDF5) files are not supported; save with -v7", file=file
         ) from None
     except (ValueError, TypeError, IndexError, OSError, scipy.io.matlab.MatReadError) as exc:
-        raise InputError(f"cannot read MATLAB file: {exc}", file=file) from None
+        raise InputError(f"cannot read MATLAB file: {clip(str(exc), 80)}", file=file) from None
 
     matrices = {key: _mat_matrix(data, key, file) for key in ("A", "B", "C", "D")}
     for key in ("A", "B"):

@@ -19,13 +19,12 @@ verdict. The document is deterministic: no time attributes, and a ``timestamp`` 
 from __future__ import annotations
 
 import functools
-import os
 import xml.etree.ElementTree as ET
-from datetime import UTC, datetime
 
 import numpy as np
 
 from hqcert.errors import InputError
+from hqcert.validation import source_date
 
 _UNIT_SUFFIXES = (
     ("_rad_s", "rad/s"),
@@ -205,10 +204,8 @@ def fidelity_failure_message(result) -> str:
 
 
 def _timestamp() -> str | None:
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    if not epoch:
-        return None
-    return datetime.fromtimestamp(int(epoch), UTC).strftime("%Y-%m-%dT%H:%M:%S")
+    moment = source_date()
+    return None if moment is None else moment.strftime("%Y-%m-%dT%H:%M:%S")
 
 
 def _suite(parent: ET.Element, name: str, cases: list[tuple[str, str, str | None, tuple]]):

@@ -14,9 +14,9 @@ attachment's dates are set here from ``SOURCE_DATE_EPOCH`` (the current time wit
 
 from __future__ import annotations
 
-import os
 from datetime import UTC, datetime
 
+from hqcert import validation
 from hqcert.errors import AnalysisError
 
 PDF_VARIANT = "pdf/a-3b"
@@ -25,8 +25,7 @@ ATTACHMENT_NAME = "results.json"
 
 def source_date() -> datetime:
     """``SOURCE_DATE_EPOCH`` as an aware UTC datetime; the current time when it is not set."""
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    return datetime.fromtimestamp(int(epoch), UTC) if epoch else datetime.now(UTC)
+    return validation.source_date() or datetime.now(UTC)
 
 
 def _weasyprint():

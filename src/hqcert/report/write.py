@@ -13,7 +13,6 @@ import functools
 import json
 import os
 import tempfile
-from datetime import UTC, datetime
 from pathlib import Path
 
 import jinja2
@@ -33,7 +32,7 @@ from hqcert.report.figures import (
     sensitivity_svg,
 )
 from hqcert.report.junit import junit_xml
-from hqcert.report.pdf import render_pdf
+from hqcert.report.pdf import render_pdf, source_date
 
 _TEMPLATES = Path(__file__).resolve().parent / "templates"
 _AXIS_LABELS = {
@@ -188,11 +187,6 @@ def _monte_carlo_figures(results: AssessmentResults, document: dict) -> dict | N
 OUTPUT_FILES = ("results.json", "junit.xml", "report.pdf", "index.html")
 
 
-def _moment() -> datetime:
-    epoch = os.environ.get("SOURCE_DATE_EPOCH")
-    return datetime.fromtimestamp(int(epoch), UTC) if epoch else datetime.now(UTC)
-
-
 def _results_document(results: AssessmentResults, mhqrm=None) -> dict:
     """``results.to_dict()``, with the MHQRM matrix results when given and not already there."""
     document = results.to_dict()
@@ -227,7 +221,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
     figures = {check.id: _check_figures(check) for check in results.checks}
     fidelity_figures = {f.id: fidelity_svg(f.to_dict()) for f in results.fidelity}
     template = env.get_template("report.html.j2")
-    moment = _moment()
+    moment = source_date()
     return template.render(
         r=data,
         mhqrm=data.get("mhqrm"),
