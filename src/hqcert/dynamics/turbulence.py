@@ -573,12 +573,14 @@ def turbulence_record(
     draws = np.empty((n_t, n_samples, n_x))
     for i in range(n_samples):  # one stream per sample: independent of the batch size
         draws[:, i] = sample_generator(root, first_sample + i).standard_normal((n_t, n_x))
-    noise = draws @ root_q.T
+    # Row-wise products (einsum, not BLAS): a BLAS kernel's rounding depends on how many rows
+    # it is given, and a sample's record must not depend on the batch it is drawn in.
+    noise = _rows_times(draws, root_q)
     x = np.empty((n_t, n_samples, n_x))
-    x[0] = draws[0] @ root_p.T
+    x[0] = _rows_times(draws[0], root_p)
     for k in range(n_t - 1):
-        x[k + 1] = x[k] @ phi.T + noise[k + 1]
-    y = np.transpose(x @ turbulence.C.T, (1, 0, 2))
+        x[k + 1] = _rows_times(x[k], phi) + noise[k + 1]
+    y = np.transpose(_rows_times(x, turbulence.C), (1, 0, 2))
     return TurbulenceRecord(
         t,
         np.ascontiguousarray(y[..., :3]),
@@ -588,6 +590,11 @@ def turbulence_record(
         tuple(int(k) for k in root.spawn_key),
         int(first_sample),
     )
+
+
+def _rows_times(rows: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """``rows @ matrix.T`` row by row, with a summation order independent of the row count."""
+    return np.einsum("...j,ij->...i", rows, matrix)
 
 
 # ----------------------------------------------------------------------------- levels (data)
