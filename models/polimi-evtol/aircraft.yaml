@@ -22,6 +22,9 @@ lift_rotor_types:
     polar_inertia_kg_m2: 3.0e-5
     motor: {time_constant_s: 0.04, omega_min_rad_s: 300.0, omega_max_rad_s: 1980.0,
             omega_rate_max_rad_s2: 20000.0}
+    # flat-plate estimate of the parked rotor (README): edgewise 1.5 c R cd0, through the disc
+    # 1.2 x blade planform
+    stopped: {in_plane_drag_area_m2: 4.966e-5, normal_drag_area_m2: 3.973e-3}
 pusher_types:
   pusher_propeller:
     diameter_m: 0.2286
@@ -71,6 +74,16 @@ surfaces:
     span_m: 0.19
     position_m: [-1.08, 0.36, -0.10]
     coefficients: {path: tables/horizontal_tail.csv}
+# Control surfaces (estimates, README): flap effectiveness from thin-aerofoil theory, aileron
+# rolling moment by strip theory. They trim the wing-borne aircraft; with the lift rotors
+# powered they stay at zero.
+control_surfaces:
+  - {name: elevator, kind: flap, surfaces: [horizontal_tail], effectiveness: 0.661,
+     limit_deg: 25.0}
+  - {name: aileron, kind: aileron, surfaces: [wing_fuselage], croll_per_rad: -0.469,
+     limit_deg: 20.0}
+  - {name: rudder, kind: flap, surfaces: [fin_left, fin_right], effectiveness: -0.661,
+     limit_deg: 25.0}
 interference:
   enabled: true
   tail: {path: tables/interference_tail.csv}

@@ -19,6 +19,7 @@ CD0 = 0.03  # section profile drag, low-Reynolds estimate
 INDUCED_POWER_FACTOR = 1.15
 RHO_KG_M3 = 1.225
 # Calibration point (paper): 8.4 N at 1500 rad/s, 6 m/s edgewise, 0 deg inflow; H = 0.18 N.
+MU_MAX = 0.80  # edgewise advance ratio of the rotors at omega_min near 20 m/s
 CAL_OMEGA_RAD_S, CAL_SPEED_M_S, CAL_THRUST_N, CAL_HFORCE_N = 1500.0, 6.0, 8.4, 0.18
 
 
@@ -46,7 +47,7 @@ def lift_rotor_table() -> None:
     theta = brentq(lambda th: thrust_coefficient(th, mu_cal, 0.0) - CAL_THRUST_N / scale, 0.01, 0.8)
     ch_per_mu = CAL_HFORCE_N / scale / mu_cal
     rows = []
-    for mu in np.round(np.linspace(0.0, 0.30, 16), 4):
+    for mu in np.round(np.linspace(0.0, MU_MAX, 41), 4):
         for lambda_c in np.round(np.linspace(-0.04, 0.08, 13), 4):
             ct = thrust_coefficient(theta, mu, lambda_c)
             lam_i = induced_inflow(ct, mu, lambda_c)

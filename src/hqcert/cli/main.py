@@ -94,6 +94,12 @@ def build_parser() -> argparse.ArgumentParser:
             type=float,
             help="prescribed pitch attitude in forward flight (pusher solved)",
         )
+        cmd.add_argument(
+            "--lift-rotors",
+            choices=["auto", "powered", "stopped"],
+            default="auto",
+            help="lift rotors turning, or stopped (wing-borne); auto: powered when that trims",
+        )
         if name == "trim":
             cmd.add_argument("--json", action="store_true")
         else:
@@ -455,6 +461,7 @@ def _trim_condition(args, speed_m_s: float):
         altitude_m=args.altitude_m,
         pitch_deg=args.pitch_deg,
         interference=interference,
+        lift_rotors=args.lift_rotors,
     )
 
 
@@ -467,10 +474,15 @@ def _cmd_trim(args) -> int:
         print(json.dumps(result, indent=2))
         return EXIT_OK
     print(
-        f"speed {result['speed_m_s']:g} m/s, interference "
+        f"speed {result['speed_m_s']:g} m/s, lift rotors {result['lift_rotors']}, interference "
         f"{'on' if result['interference'] else 'off'}: theta {result['theta_deg']:.3f} deg, "
         f"phi {result['phi_deg']:.3f} deg, alpha {result['alpha_deg']:.3f} deg"
     )
+    if result["lift_rotors"] == "stopped":
+        print(
+            "control surfaces: "
+            + ", ".join(f"{n} {v:.2f} deg" for n, v in result["control_surfaces_deg"].items())
+        )
     print(f"{'rotor':8s} {'x_m':>7s} {'y_m':>8s} {'rpm':>8s} {'thrust_n':>9s} {'throttle_%':>10s}")
     for r in result["rotors"]:
         print(

@@ -44,8 +44,9 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
     common factor in [0, 1] that fits, then the yaw part likewise.
     """
     alloc = vehicle.allocation
-    t_min = vehicle.thrust_constant_n_s2 * vehicle.omega_min_rad_s**2
-    t_max = vehicle.thrust_constant_n_s2 * vehicle.omega_max_rad_s**2
+    low, high = vehicle.omega_limits_rad_s()
+    t_min = vehicle.thrust_constant_n_s2 * low**2
+    t_max = vehicle.thrust_constant_n_s2 * high**2
     base = np.clip(virtual[:, :1] * alloc[:, 0], t_min, t_max)
     for part in (virtual[:, 1:3] @ alloc[:, 1:3].T, virtual[:, 3:4] * alloc[:, 3]):
         base = base + _largest_fit(base, part, t_min, t_max)[:, None] * part
@@ -145,9 +146,7 @@ class ClosedLoopVehicle:
         veh = self.vehicle
         virtual = self.trim.virtual_n_nm + w[:, len(SENSED) :]
         thrust = allocate(veh, virtual)
-        omega_cmd = np.clip(
-            np.sqrt(thrust / veh.thrust_constant_n_s2), veh.omega_min_rad_s, veh.omega_max_rad_s
-        )
+        omega_cmd = np.clip(np.sqrt(thrust / veh.thrust_constant_n_s2), *veh.omega_limits_rad_s())
         push_cmd = np.clip(
             self.trim.pusher_omega_rad_s + u[:, 4:5] / 100.0 * veh.pusher_omega_max_rad_s,
             0.0,

@@ -1,16 +1,26 @@
 """Trim: attitudes and controls for a steady flight condition.
 
-Unknowns: pitch and roll attitude, the four virtual commands (thrust, roll, pitch and yaw
-moments) and the pusher speed. With a prescribed pitch attitude (the default in forward flight,
-level fuselage as in the founding study) the pusher speed is solved; with ``pitch_deg=None`` the
-pusher throttle is fixed (default off) and the pitch attitude is solved (the only choice in
-hover). Sideslip is zero. The six body-axis accelerations must vanish, with the body rates of a
-steady turn at the given turn rate.
+The lift rotors are a trim choice (``TrimCondition.lift_rotors``):
+
+* ``powered`` (powered lift and mixed flight, the default): unknowns pitch and roll attitude,
+  the four virtual commands (thrust, roll, pitch and yaw moments) and the pusher speed, the
+  control surfaces at zero. With a prescribed pitch attitude (the default in forward flight,
+  level fuselage as in the founding study) the pusher speed is solved; with ``pitch_deg=None``
+  the pusher throttle is fixed (default off) and the pitch attitude is solved (the only choice
+  in hover).
+* ``stopped`` (wing-borne): every lift motor off, the wing carries the weight; unknowns pitch and
+  roll attitude, the pusher speed and the control-surface deflections (elevator, ailerons,
+  rudder of the model file).
+* ``auto``: powered if that trims, otherwise stopped.
+
+Sideslip is zero. The six body-axis accelerations must vanish, with the body rates of a steady
+turn at the given turn rate.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
+from typing import Literal
 
 import numpy as np
 from scipy.optimize import root
@@ -53,6 +63,9 @@ class TrimCondition:
         Pusher throttle when the pitch is solved [%].
     interference : bool or None
         Rotor-wake interference on/off; None: as the model file says.
+    lift_rotors : {"powered", "stopped", "auto"}
+        Lift rotors turning (powered lift, mixed) or stopped (wing-borne); ``auto``: powered
+        when that trims, otherwise stopped.
     """
 
     speed_m_s: float = 0.0
@@ -63,6 +76,7 @@ class TrimCondition:
     solve_pitch: bool = False
     pusher_throttle_pct: float = 0.0
     interference: bool | None = None
+    lift_rotors: Literal["powered", "stopped", "auto"] = "powered"
 
     def __post_init__(self):
         for name in (
@@ -82,6 +96,12 @@ class TrimCondition:
             raise InputError("pitch_deg is solved in hover and with solve_pitch; leave it unset")
         if self.pitch_deg is not None and not np.isfinite(self.pitch_deg):
             raise InputError("pitch_deg must be finite")
+        if self.lift_rotors not in ("powered", "stopped", "auto"):
+            raise InputError("lift_rotors must be 'powered', 'stopped' or 'auto'")
+        if self.lift_rotors == "stopped" and self.speed_m_s == 0.0:
+            raise InputError("wing-borne flight (lift_rotors 'stopped') needs speed_m_s > 0")
+        if self.lift_rotors == "stopped" and (self.pitch_deg is not None or self.solve_pitch):
+            raise InputError("wing-borne, the pitch attitude is solved; leave pitch_deg unset")
 
     def prescribed_pitch_rad(self, has_pushers: bool) -> float | None:
         """The pitch attitude held in trim, or None when it is solved."""
@@ -108,6 +128,10 @@ class TrimResult:
         Per pusher.
     residuals : dict
         Remaining body accelerations [m/s^2 and rad/s^2].
+    lift_rotors : {"powered", "stopped"}
+        How it trimmed.
+    deflection_deg : dict
+        Control-surface deflections [deg] (zero with the lift rotors powered).
     """
 
     condition: TrimCondition
@@ -127,6 +151,18 @@ class TrimResult:
     pusher_throttle_pct: np.ndarray
     residuals: dict
     solver: dict
+    lift_rotors: Literal["powered", "stopped"] = "powered"
+    deflection_deg: dict = field(default_factory=dict)
+
+    @property
+    def stopped_rotors(self) -> tuple[str, ...]:
+        """Lift rotors whose motor is off."""
+        return self.rotor_names if self.lift_rotors == "stopped" else ()
+
+    @property
+    def deflection_rad(self) -> np.ndarray:
+        """Control-surface deflections in model-file order [rad]."""
+        return np.radians(list(self.deflection_deg.values()))
 
     def to_dict(self) -> dict:
         """JSON-able summary (keys ``theta_deg``, ``phi_deg``, ``rotors``, ``residuals``, …)."""
@@ -137,6 +173,7 @@ class TrimResult:
             "turn_rate_deg_s": c.turn_rate_deg_s,
             "altitude_m": c.altitude_m,
             "interference": self.interference,
+            "lift_rotors": self.lift_rotors,
             "theta_deg": self.theta_deg,
             "phi_deg": self.phi_deg,
             "alpha_deg": self.alpha_deg,
@@ -181,6 +218,7 @@ class TrimResult:
                     strict=True,
                 )
             ],
+            "control_surfaces_deg": dict(self.deflection_deg),
             "throttle_definition": THROTTLE_NOTE,
             "residuals": self.residuals,
             "solver": self.solver,
@@ -248,9 +286,31 @@ def trim(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
     Raises
     ------
     AnalysisError
-        When the solver does not converge or the solution needs a rotor or pusher beyond its
-        limits (the message names the rotor and the limit), or a table does not cover it.
+        When the solver does not converge or the solution needs a rotor, pusher or control
+        surface beyond its limits (the message names it and the limit), the wing beyond its
+        stall angle (wing-borne), or a table does not cover it. With ``lift_rotors="auto"`` the
+        message gives the reason of both attempts.
+    InputError
+        Wing-borne trim of a model whose lift rotors have no ``stopped`` drag.
     """
+    if condition.lift_rotors == "stopped":
+        return _trim_wing_borne(aircraft, condition)
+    if condition.lift_rotors == "auto":
+        try:
+            return _trim_powered(aircraft, replace(condition, lift_rotors="powered"))
+        except AnalysisError as powered:
+            if condition.speed_m_s == 0.0:
+                raise
+            try:
+                return _trim_wing_borne(aircraft, replace(condition, lift_rotors="stopped"))
+            except AnalysisError as stopped:
+                raise AnalysisError(
+                    f"{powered} (lift rotors powered); {stopped} (lift rotors stopped)"
+                ) from None
+    return _trim_powered(aircraft, condition)
+
+
+def _trim_powered(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
     vehicle = build_vehicle(
         aircraft, altitude_m=condition.altitude_m, interference=condition.interference
     )
@@ -275,17 +335,34 @@ def trim(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
         )
     _check_limits(vehicle, condition, x, thrust_cmd)
     _check_tables(vehicle, x, condition)
+    solver = {"method": "scipy.optimize.root (hybr)", "xtol": 1e-13}
+    return _result(aircraft, vehicle, condition, x, virtual, alpha, residual, solver, solution)
+
+
+RESIDUAL_NAMES = (
+    "u_dot_m_s2",
+    "v_dot_m_s2",
+    "w_dot_m_s2",
+    "p_dot_rad_s2",
+    "q_dot_rad_s2",
+    "r_dot_rad_s2",
+)
+
+
+def _result(
+    aircraft: Aircraft,
+    vehicle: Vehicle,
+    condition: TrimCondition,
+    x: np.ndarray,
+    virtual: np.ndarray,
+    alpha: float,
+    residual: np.ndarray,
+    solver: dict,
+    solution,
+) -> TrimResult:
     loads = total_loads(vehicle, x[None], np.zeros((1, vehicle.n_rotors)))
     omega = x[vehicle.rotor_slice]
     push = x[vehicle.pusher_slice]
-    names = (
-        "u_dot_m_s2",
-        "v_dot_m_s2",
-        "w_dot_m_s2",
-        "p_dot_rad_s2",
-        "q_dot_rad_s2",
-        "r_dot_rad_s2",
-    )
     return TrimResult(
         condition=condition,
         interference=bool(vehicle.interference),
@@ -302,13 +379,123 @@ def trim(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
         pusher_omega_rad_s=push,
         pusher_thrust_n=loads.pusher_thrust_n[0],
         pusher_throttle_pct=100.0 * push / np.maximum(vehicle.pusher_omega_max_rad_s, 1e-12),
-        residuals={n: float(v) for n, v in zip(names, residual, strict=True)},
-        solver={
-            "method": "scipy.optimize.root (hybr)",
-            "xtol": 1e-13,
-            "function_evaluations": int(solution.nfev),
+        residuals={n: float(v) for n, v in zip(RESIDUAL_NAMES, residual, strict=True)},
+        solver={**solver, "function_evaluations": int(solution.nfev)},
+        lift_rotors="stopped" if vehicle.rotor_stopped.all() else "powered",
+        deflection_deg={
+            n: float(np.degrees(d))
+            for n, d in zip(vehicle.control_names, vehicle.deflection_rad, strict=True)
         },
     )
+
+
+def _trim_wing_borne(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
+    """Wing-borne trim, lift rotors stopped: pitch, roll, pusher speed and the deflections.
+
+    Square systems (three control surfaces) by Powell's hybrid method, fewer surfaces by
+    Levenberg-Marquardt least squares (a symmetric aircraft in straight flight still trims).
+    """
+    base = build_vehicle(
+        aircraft,
+        altitude_m=condition.altitude_m,
+        interference=condition.interference,
+        stopped_rotors=[r.name for r in aircraft.lift_rotors],
+    )
+    n_cs = len(base.control_names)
+    if n_cs > 3:
+        raise InputError(
+            f"wing-borne trim solves at most three control-surface deflections, the model has "
+            f"{n_cs}"
+        )
+    zero_omega_dot = np.zeros((1, base.n_rotors))
+
+    def state(z):
+        rigid, alpha = _body_state(condition, z[0], z[1])
+        x = np.concatenate([rigid, np.zeros(base.n_rotors), _pusher_omega(base, z[2])])
+        return x, alpha
+
+    def residual_of(z):
+        x, _ = state(z)
+        loads = total_loads(base, x[None], zero_omega_dot, deflection_rad=z[3:][None])
+        return rigid_body_derivative(base, x[None], loads.force_n, loads.moment_nm)[0][:6]
+
+    method = "hybr" if n_cs == 3 else "lm"
+    options = {"xtol": 1e-13, "maxfev": 4000} if method == "hybr" else {"xtol": 1e-13}
+    for theta0, push0 in ((0.0, 0.6), (0.05, 0.9), (-0.05, 0.4), (0.1, 0.99)):
+        start = np.concatenate([[theta0, 0.0, push0], np.zeros(n_cs)])
+        solution = root(residual_of, start, method=method, options=options)
+        residual = residual_of(solution.x)
+        if np.max(np.abs(residual)) <= 1e-6:
+            break
+    x, alpha = state(solution.x)
+    vehicle = replace(base, deflection_rad=np.array(solution.x[3:]))
+    if np.max(np.abs(residual)) > 1e-6:
+        message = " ".join(str(solution.message).split())
+        raise AnalysisError(
+            f"cannot trim wing-borne at {condition.speed_m_s} m/s: solver did not converge "
+            f"({message}; largest residual {np.max(np.abs(residual)):.3g})"
+            + _limit_hint(vehicle, x)
+            + _lift_hint(vehicle, condition)
+        )
+    _check_limits(vehicle, condition, x, np.zeros(base.n_rotors))
+    _check_deflections(vehicle, condition)
+    _check_stall(vehicle, x, condition)
+    _check_tables(vehicle, x, condition)
+    solver = {"method": f"scipy.optimize.root ({method})", "xtol": 1e-13}
+    return _result(aircraft, vehicle, condition, x, np.zeros(4), alpha, residual, solver, solution)
+
+
+def _check_deflections(vehicle: Vehicle, condition: TrimCondition) -> None:
+    for name, value, limit in zip(
+        vehicle.control_names, vehicle.deflection_rad, vehicle.control_limit_rad, strict=True
+    ):
+        if abs(value) > limit:
+            raise AnalysisError(
+                f"cannot trim at {condition.speed_m_s} m/s: {name} needs "
+                f"{np.degrees(value):.1f} deg, beyond its limit ±{np.degrees(limit):g} deg"
+            )
+
+
+def stall_angle_deg(vehicle: Vehicle) -> tuple[str, float]:
+    """The main wing (largest horizontal surface) and the angle of attack of its maximum lift
+    coefficient [deg], the stall angle of its table."""
+    wing = max((s for s in vehicle.surfaces if not s.vertical), key=lambda s: s.area_m2)
+    return wing.name, float(wing.alpha_deg[np.argmax(wing.cl)])
+
+
+def wing_alpha_deg(vehicle: Vehicle, x: np.ndarray) -> float:
+    """Local angle of attack of the main wing at state ``x`` (n,) [deg]."""
+    name, _ = stall_angle_deg(vehicle)
+    wing = next(s for s in vehicle.surfaces if s.name == name)
+    local = x[0:3] + np.cross(x[3:6], wing.position_m)
+    return float(np.degrees(np.arctan2(local[2], local[0]) + wing.incidence_rad))
+
+
+def _lift_hint(vehicle: Vehicle, condition: TrimCondition) -> str:
+    """Whether the main wing can carry the weight below its stall angle at this speed."""
+    name, stall = stall_angle_deg(vehicle)
+    wing = next(s for s in vehicle.surfaces if s.name == name)
+    cl_max = float(np.max(wing.cl))
+    weight = vehicle.mass_kg[0] * GRAVITY_M_S2
+    needed = weight / (0.5 * vehicle.density_kg_m3 * condition.speed_m_s**2 * wing.area_m2)
+    if needed <= cl_max:
+        return ""
+    stall_speed = np.sqrt(weight / (0.5 * vehicle.density_kg_m3 * wing.area_m2 * cl_max))
+    return (
+        f"; {name} would need CL {needed:.2f}, above its maximum {cl_max:.2f} at the stall "
+        f"angle {stall:g} deg (wing-alone stall speed {stall_speed:.1f} m/s)"
+    )
+
+
+def _check_stall(vehicle: Vehicle, x: np.ndarray, condition: TrimCondition) -> None:
+    """Refuse a trim with the main wing beyond the angle of its maximum lift."""
+    name, stall = stall_angle_deg(vehicle)
+    alpha = wing_alpha_deg(vehicle, x)
+    if alpha > stall:
+        raise AnalysisError(
+            f"cannot trim at {condition.speed_m_s} m/s: {name} at alpha {alpha:.1f} deg, "
+            f"beyond its stall angle {stall:g} deg"
+        )
 
 
 def _restarts(guess: np.ndarray, pitch: float | None) -> list[np.ndarray]:
@@ -322,6 +509,8 @@ def _limit_hint(vehicle: Vehicle, x: np.ndarray) -> str:
     problems = []
     omega = x[vehicle.rotor_slice]
     for i, name in enumerate(vehicle.rotor_names):
+        if vehicle.rotor_stopped[i]:
+            continue
         if omega[i] > vehicle.omega_max_rad_s[i]:
             problems.append(
                 f"rotor {name} at {omega[i]:.0f} rad/s beyond omega_max "
@@ -348,6 +537,8 @@ def _check_limits(
 ) -> None:
     omega = x[vehicle.rotor_slice]
     for i, name in enumerate(vehicle.rotor_names):
+        if vehicle.rotor_stopped[i]:
+            continue
         if thrust_cmd[i] <= 0 or omega[i] < vehicle.omega_min_rad_s[i]:
             raise AnalysisError(
                 f"cannot trim at {condition.speed_m_s} m/s: rotor {name} needs "
@@ -392,7 +583,7 @@ def _table_excursions(vehicle: Vehicle, x: np.ndarray, margin: float = 0.0) -> l
                 )
     omega = x[vehicle.rotor_slice]
     for index, (_, mu_b, lam_b) in vehicle.rotor_tables:
-        for i in index:
+        for i in index[~vehicle.rotor_stopped[index]]:
             hub = velocity + np.cross(rates, vehicle.rotor_position_m[i])
             tip = max(omega[i], 1e-6) * vehicle.rotor_radius_m[i]
             mu, lam = np.hypot(hub[0], hub[1]) / tip, -hub[2] / tip
@@ -426,5 +617,7 @@ def closed_loop_at(
         altitude_m=result.condition.altitude_m,
         interference=result.interference,
         n_samples=n_samples,
+        stopped_rotors=result.stopped_rotors,
+        deflection_rad=result.deflection_rad,
     )
     return ClosedLoopVehicle(vehicle, aircraft.spec.control_laws, result.point, wind=wind)

@@ -16,6 +16,7 @@ divides by the airspeed.
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,6 +24,7 @@ from scipy.interpolate import RectBivariateSpline
 
 from hqcert.dynamics.atmosphere import GRAVITY_M_S2, density_kg_m3
 from hqcert.dynamics.mixer import allocation_matrix
+from hqcert.errors import InputError
 from hqcert.model.load import Aircraft, Grid2D
 
 RIGID_STATES = (
@@ -62,6 +64,8 @@ class SurfaceData:
     cy_beta_per_rad: float
     croll_beta_per_rad: float
     cn_beta_per_rad: float
+    flap_effect: np.ndarray
+    aileron_croll_per_rad: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,10 @@ class Vehicle:
 
     ``mass_kg`` (n_s,), ``inertia_kg_m2`` (n_s, 3, 3) and ``motor_time_constant_s`` (n_s, n_r)
     carry the sample axis so that uncertain parameters can differ per sample.
+
+    Configuration: ``rotor_stopped`` (n_r,) marks the lift rotors whose motor is off (no thrust,
+    only the drag areas ``stopped_drag_area_m2`` (n_r, 3) along body x, y, z); ``deflection_rad``
+    (n_cs,) holds the control surfaces ``control_names`` at their trim deflection.
     """
 
     name: str
@@ -97,6 +105,11 @@ class Vehicle:
     pusher_tables: tuple
     surfaces: tuple[SurfaceData, ...]
     interference: dict = field(default_factory=dict)
+    rotor_stopped: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    stopped_drag_area_m2: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    control_names: tuple[str, ...] = ()
+    control_limit_rad: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    deflection_rad: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @functools.cached_property
     def inverse_inertia(self) -> np.ndarray:
@@ -127,6 +140,14 @@ class Vehicle:
             *((f"omega_{n}", "rad/s") for n in self.pusher_names),
         ]
 
+    def omega_limits_rad_s(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lowest and highest rotor speed a motor can be commanded to (0 and 0 when off)."""
+        stopped = self.rotor_stopped
+        return (
+            np.where(stopped, 0.0, self.omega_min_rad_s),
+            np.where(stopped, 0.0, self.omega_max_rad_s),
+        )
+
     @property
     def rotor_slice(self) -> slice:
         return slice(N_RIGID, N_RIGID + self.n_rotors)
@@ -142,6 +163,8 @@ def build_vehicle(
     altitude_m: float = 0.0,
     interference: bool | None = None,
     n_samples: int = 1,
+    stopped_rotors: Sequence[str] = (),
+    deflection_rad: Sequence[float] | None = None,
 ) -> Vehicle:
     """Vehicle data from a loaded aircraft.
 
@@ -155,6 +178,17 @@ def build_vehicle(
         Use the rotor-wake interference tables; default: the model file's ``enabled`` flag.
     n_samples : int
         Size of the sample axis of the per-sample parameters.
+    stopped_rotors : sequence of str
+        Lift rotors whose motor is off (each type needs its ``stopped`` drag). With every lift
+        rotor stopped the rotor-wake interference tables (measured with the rotors turning) are
+        not used.
+    deflection_rad : sequence of float, optional
+        Deflection of each control surface in model-file order [rad]; default zero.
+
+    Raises
+    ------
+    InputError
+        For an unknown rotor name or a stopped rotor without ``stopped`` data.
     """
     spec = aircraft.spec
     rho = float(density_kg_m3(altitude_m))
@@ -176,10 +210,17 @@ def build_vehicle(
     for p in pusher_types:
         frame = _pusher_table(aircraft, p)
         pusher_tables.append(frame)
-    surfaces = tuple(_surface(s, aircraft.surface_tables[s.name], cg) for s in spec.surfaces)
+    controls = spec.control_surfaces
+    surfaces = tuple(
+        _surface(s, aircraft.surface_tables[s.name], cg, controls) for s in spec.surfaces
+    )
+    deflection = np.zeros(len(controls)) if deflection_rad is None else np.asarray(deflection_rad)
+    if deflection.shape != (len(controls),):
+        raise InputError(f"deflection_rad needs {len(controls)} values, one per control surface")
+    stopped = _stopped_mask(rotors, stopped_rotors)
     use_interference = spec.interference.enabled if interference is None else interference
     inter = {}
-    if use_interference:
+    if use_interference and not stopped.all():
         inter = {key: _grid_interpolator(grid) for key, grid in aircraft.interference.items()}
     ones = np.ones(n_samples)
     motor = [r.kind.motor for r in rotors]
@@ -209,7 +250,34 @@ def build_vehicle(
         pusher_tables=tuple(pusher_tables),
         surfaces=surfaces,
         interference=inter,
+        rotor_stopped=stopped,
+        stopped_drag_area_m2=np.array(
+            [
+                (s.in_plane_drag_area_m2, s.in_plane_drag_area_m2, s.normal_drag_area_m2)
+                if (s := r.kind.stopped) is not None
+                else (0.0, 0.0, 0.0)
+                for r in rotors
+            ]
+        ),
+        control_names=tuple(c.name for c in controls),
+        control_limit_rad=np.radians([c.limit_deg for c in controls]),
+        deflection_rad=deflection.astype(float),
     )
+
+
+def _stopped_mask(rotors, names: Sequence[str]) -> np.ndarray:
+    """Boolean mask of the stopped lift rotors; InputError for unknown or unequipped rotors."""
+    known = [r.name for r in rotors]
+    unknown = sorted(set(names) - set(known))
+    if unknown:
+        raise InputError(f"stopped rotors {unknown} are not lift rotors; known: {known}")
+    mask = np.array([r.name in names for r in rotors], dtype=bool)
+    missing = [r.name for r, m in zip(rotors, mask, strict=True) if m and r.kind.stopped is None]
+    if missing:
+        raise InputError(
+            f"lift rotors {missing} cannot be stopped: their type gives no 'stopped' drag"
+        )
+    return mask
 
 
 def _rotor_splines(grid: Grid2D):
@@ -273,7 +341,8 @@ def _pusher_table(aircraft: Aircraft, kind) -> tuple[np.ndarray, np.ndarray, np.
     return (frame["advance_ratio"].to_numpy(), frame["ct"].to_numpy(), frame["cp"].to_numpy())
 
 
-def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray) -> SurfaceData:
+def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray, controls) -> SurfaceData:
+    on_surface = [spec.name in c.surfaces for c in controls]
     return SurfaceData(
         name=spec.name,
         vertical=spec.orientation == "vertical",
@@ -291,6 +360,18 @@ def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray) -> SurfaceData:
         cy_beta_per_rad=spec.lateral.cy_beta_per_rad,
         croll_beta_per_rad=spec.lateral.croll_beta_per_rad,
         cn_beta_per_rad=spec.lateral.cn_beta_per_rad,
+        flap_effect=np.array(
+            [
+                c.effectiveness if on and c.kind == "flap" else 0.0
+                for c, on in zip(controls, on_surface, strict=True)
+            ]
+        ),
+        aileron_croll_per_rad=np.array(
+            [
+                c.croll_per_rad if on and c.kind == "aileron" else 0.0
+                for c, on in zip(controls, on_surface, strict=True)
+            ]
+        ),
     )
 
 
@@ -372,6 +453,13 @@ def rotor_loads(
     force[..., 0] = -h_over_mu * hub[..., 0] / tip
     force[..., 1] = -h_over_mu * hub[..., 1] / tip
     force[..., 2] = -thrust
+    stopped = vehicle.rotor_stopped
+    if stopped.any():
+        # motor off: no thrust, torque or H-force, the drag of the parked rotor
+        drag = -0.5 * rho * np.linalg.norm(hub, axis=-1, keepdims=True) * hub
+        force = np.where(stopped[:, None], drag * vehicle.stopped_drag_area_m2, force)
+        thrust = np.where(stopped, 0.0, thrust)
+        torque = np.where(stopped, 0.0, torque)
     moment = _cross(np.broadcast_to(r, force.shape), force)
     reaction = torque + vehicle.rotor_polar_inertia_kg_m2 * omega_dot
     moment[..., 2] -= vehicle.rotor_spin * reaction
@@ -406,8 +494,18 @@ def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omeg
     return force, moment, thrust_all
 
 
-def surface_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray):
-    """Aerodynamic loads of every surface from its coefficient table (and derivatives)."""
+def surface_loads(
+    vehicle: Vehicle,
+    velocity: np.ndarray,
+    rates: np.ndarray,
+    deflection_rad: np.ndarray | None = None,
+):
+    """Aerodynamic loads of every surface from its coefficient table (and derivatives).
+
+    ``deflection_rad`` (n_cs,) or (n_s, n_cs): control-surface deflections [rad]; default the
+    vehicle's trim deflections.
+    """
+    deflection = vehicle.deflection_rad if deflection_rad is None else deflection_rad
     n_s = velocity.shape[0]
     force = np.zeros((n_s, 3))
     moment = np.zeros((n_s, 3))
@@ -427,7 +525,10 @@ def surface_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray):
             angle = np.arctan2(w, u)
             axes = (0, 2)
         qbar_s = 0.5 * rho * speed_sq * s.area_m2
-        local_deg = np.clip(np.degrees(angle + s.incidence_rad), s.alpha_deg[0], s.alpha_deg[-1])
+        shift = deflection @ s.flap_effect
+        local_deg = np.clip(
+            np.degrees(angle + s.incidence_rad + shift), s.alpha_deg[0], s.alpha_deg[-1]
+        )
         lift = np.interp(local_deg, s.alpha_deg, s.cl) * qbar_s
         drag = np.interp(local_deg, s.alpha_deg, s.cd) * qbar_s
         pitching = np.interp(local_deg, s.alpha_deg, s.cm) * qbar_s * s.chord_m
@@ -450,6 +551,7 @@ def surface_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray):
             moment_base = half_rho_s * np.sqrt(speed_sq) * v  # q S sin(beta) cos(beta)
             f[:, 1] += s.cy_beta_per_rad * side
             m[:, 0] += s.croll_beta_per_rad * moment_base * s.span_m
+            m[:, 0] += qbar_s * s.span_m * (deflection @ s.aileron_croll_per_rad)
             m[:, 2] += s.cn_beta_per_rad * moment_base * s.span_m
         force += f
         moment += m + _cross(np.broadcast_to(s.position_m, f.shape), f)
@@ -496,8 +598,16 @@ def interference_loads(vehicle: Vehicle, velocity: np.ndarray):
     return force, moment, delta_thrust
 
 
-def total_loads(vehicle: Vehicle, x: np.ndarray, omega_dot: np.ndarray, air=None) -> Loads:
+def total_loads(
+    vehicle: Vehicle,
+    x: np.ndarray,
+    omega_dot: np.ndarray,
+    air=None,
+    deflection_rad: np.ndarray | None = None,
+) -> Loads:
     """All external loads except gravity at state ``x`` (n_s, n_states).
+
+    ``deflection_rad``: control-surface deflections (see :func:`surface_loads`).
 
     ``air`` (an :class:`~hqcert.dynamics.wind.AirMotion`, optional) is the air-mass velocity and
     rotation in body axes: every aerodynamic load then sees ``V - V_w`` and ``omega - omega_w``
@@ -520,7 +630,7 @@ def total_loads(vehicle: Vehicle, x: np.ndarray, omega_dot: np.ndarray, air=None
         inertial_rates=inertial_rates,
     )
     f_p, m_p, push = pusher_loads(vehicle, velocity, rates, x[:, vehicle.pusher_slice])
-    f_s, m_s = surface_loads(vehicle, velocity, rates)
+    f_s, m_s = surface_loads(vehicle, velocity, rates, deflection_rad)
     return Loads(
         f_i + f_r + f_p + f_s,
         m_i + m_r + m_p + m_s,

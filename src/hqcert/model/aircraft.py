@@ -123,13 +123,32 @@ class Motor(Frozen):
         return self
 
 
+class StoppedRotor(Frozen):
+    """Loads of a stopped lift rotor (motor off, blades parked aligned with the flight direction).
+
+    The rotor then carries only drag, ``F = −½ ρ |V| (f_x V_x, f_y V_y, f_z V_z)`` with the hub's
+    air-relative body velocity V and no torque.
+
+    Parameters
+    ----------
+    in_plane_drag_area_m2 : float
+        Drag area D/q of edgewise flow (parked blades, hub and motor) [m^2].
+    normal_drag_area_m2 : float
+        Drag area D/q of flow through the disc (blades as flat plates, hub and motor) [m^2].
+    """
+
+    in_plane_drag_area_m2: NonNegativeFloat
+    normal_drag_area_m2: NonNegativeFloat
+
+
 class LiftRotorType(Frozen):
     """A fixed-pitch lift propeller type.
 
     ``performance_table`` columns: ``mu`` (edgewise advance ratio V_edge/(ΩR)), ``lambda_c``
     (axial inflow ratio, positive for flow entering from above, i.e. climb: −w/(ΩR)), ``ct``,
     ``cq``, ``ch`` (thrust, torque and H-force coefficients based on ρA(ΩR)^2 and ρA(ΩR)^2 R),
-    on a complete rectangular grid.
+    on a complete rectangular grid. ``stopped``: drag of the stopped rotor, needed to fly with
+    its motor off.
     """
 
     diameter_m: PositiveFloat
@@ -138,6 +157,7 @@ class LiftRotorType(Frozen):
     performance_table: TablePath
     polar_inertia_kg_m2: PositiveFloat
     motor: Motor
+    stopped: StoppedRotor | None = None
 
 
 class PusherType(Frozen):
@@ -208,6 +228,34 @@ class Surface(Frozen):
     coefficients: TablePath
     dynamic: DynamicDerivatives = DynamicDerivatives()
     lateral: LateralDerivatives = LateralDerivatives()
+
+
+class ControlSurface(Frozen):
+    """A movable surface, deflection δ [rad] within ±``limit_deg``, positive trailing edge down
+    (elevator; right aileron) or left (rudder).
+
+    ``kind: flap`` (elevator, rudder): δ adds ``effectiveness`` · δ to the local angle of attack
+    of each surface in ``surfaces`` (their tables then give lift, drag and stall); the sign is
+    negative for a rudder on fins, whose angle of attack is the sideslip.
+    ``kind: aileron``: a rolling moment ``q S b croll_per_rad δ`` (positive right wing down, so
+    ``croll_per_rad`` is negative for the usual sign of δ) on the dynamic pressure, area and span
+    of the one surface in ``surfaces``.
+    """
+
+    name: str
+    kind: Literal["flap", "aileron"]
+    surfaces: list[str] = Field(min_length=1)
+    effectiveness: FiniteFloat = 0.0
+    croll_per_rad: FiniteFloat = 0.0
+    limit_deg: PositiveFloat
+
+    @model_validator(mode="after")
+    def _kind_fields(self) -> ControlSurface:
+        if self.kind == "flap" and self.effectiveness == 0.0:
+            raise ValueError("a flap needs a non-zero 'effectiveness'")
+        if self.kind == "aileron" and (self.croll_per_rad == 0.0 or len(self.surfaces) != 1):
+            raise ValueError("an aileron needs a non-zero 'croll_per_rad' and one surface")
+        return self
 
 
 class Interference(Frozen):
@@ -321,6 +369,7 @@ class AircraftFile(Frozen):
     lift_rotors: list[RotorInstance] = Field(min_length=3)
     pushers: list[RotorInstance] = []
     surfaces: list[Surface] = []
+    control_surfaces: list[ControlSurface] = []
     interference: Interference = Interference()
     mixer: Mixer = Mixer()
     control_laws: ControlLaws
@@ -341,4 +390,12 @@ class AircraftFile(Frozen):
                         f"{kind}: rotor {rotor.name!r} has unknown type "
                         f"{rotor.type!r}; known: {sorted(types)}"
                     )
+        surfaces = {s.name for s in self.surfaces}
+        for control in self.control_surfaces:
+            unknown = sorted(set(control.surfaces) - surfaces)
+            if unknown:
+                raise ValueError(
+                    f"control_surfaces: {control.name!r} names unknown surfaces {unknown}; "
+                    f"known: {sorted(surfaces)}"
+                )
         return self

@@ -1,0 +1,199 @@
+"""Rotor tables at transition advance ratios, stopped rotors, wing-borne trim."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import REFERENCE_MODEL
+from hqcert.dynamics.atmosphere import GRAVITY_M_S2
+from hqcert.dynamics.trim import TrimCondition, trim
+from hqcert.dynamics.vehicle import N_RIGID, build_vehicle, rotor_loads
+from hqcert.errors import AnalysisError, InputError
+from hqcert.model.aircraft import AircraftFile
+
+# Section model of the table derivation (models/polimi-evtol/README.md), restated here
+LIFT_SLOPE_PER_RAD = 5.7
+CD0 = 0.03
+FLAT_PLATE_NORMAL_COEFFICIENT = 1.2
+
+
+@pytest.fixture(scope="module")
+def aircraft():
+    from hqcert.model.load import load_model
+
+    return load_model(REFERENCE_MODEL)
+
+
+def blade_element_ct(theta_rad, sigma, mu, lambda_c, *, reverse_flow):
+    """CT by blade-element integration over radius and azimuth (midpoint rule) with uniform
+    inflow from Glauert's momentum relation, solved by fixed-point iteration.
+
+    ``reverse_flow``: the section load changes sign with the tangential velocity (lift
+    ∝ θ U_T |U_T| − U_P |U_T|) instead of the attached-flow form θ U_T² − U_P U_T."""
+    r = (np.arange(200) + 0.5) / 200
+    psi = (np.arange(180) + 0.5) / 180 * 2 * np.pi
+    u_t = r[None, :] + mu * np.sin(psi)[:, None]
+    lambda_i, ct = 0.05, 0.0
+    for _ in range(300):
+        u_p = lambda_c + lambda_i
+        if reverse_flow:
+            load = theta_rad * u_t * np.abs(u_t) - u_p * np.abs(u_t)
+        else:
+            load = theta_rad * u_t**2 - u_p * u_t
+        ct = 0.5 * sigma * LIFT_SLOPE_PER_RAD * load.mean()
+        lambda_i = 0.5 * lambda_i + 0.5 * ct / (2 * np.hypot(mu, lambda_c + lambda_i))
+    return ct
+
+
+def _table_pitch_rad(aircraft):
+    """The equivalent blade pitch the table was made with, from its hover (mu = 0) point."""
+    kind = aircraft.lift_rotors[0].kind
+    sigma = kind.blades * kind.chord_m / (np.pi * 0.5 * kind.diameter_m)
+    ct = aircraft.lift_rotors[0].performance.coefficient("ct", 0.0, 0.0)
+    lambda_i = np.sqrt(ct / 2)
+    theta = (2 * ct / (sigma * LIFT_SLOPE_PER_RAD) + lambda_i / 2) * 3
+    return theta, sigma
+
+
+@pytest.mark.parametrize("mu", [0.36, 0.5, 0.64, 0.8])
+@pytest.mark.parametrize("lambda_c", [-0.04, 0.0, 0.08])
+def test_rotor_table_matches_blade_element_integration_at_transition_advance_ratios(
+    aircraft, mu, lambda_c
+):
+    theta, sigma = _table_pitch_rad(aircraft)
+    table = aircraft.lift_rotors[0].performance.coefficient("ct", mu, lambda_c)
+    assert table == pytest.approx(
+        blade_element_ct(theta, sigma, mu, lambda_c, reverse_flow=False), rel=2e-3
+    )
+
+
+def test_reverse_flow_loss_stated_for_the_table_is_what_blade_elements_give(aircraft):
+    """The table neglects reverse flow; README states the resulting overestimate of CT at
+    lambda_c = 0: about 2 % at mu 0.3, 6 % at 0.5 and 14 % at 0.8."""
+    theta, sigma = _table_pitch_rad(aircraft)
+    performance = aircraft.lift_rotors[0].performance
+    stated = {0.3: 0.02, 0.5: 0.06, 0.8: 0.14}
+    for mu, loss in stated.items():
+        table = performance.coefficient("ct", mu, 0.0)
+        reverse = blade_element_ct(theta, sigma, mu, 0.0, reverse_flow=True)
+        assert 1 - reverse / table == pytest.approx(loss, abs=0.01)
+
+
+def _rotor_forces(vehicle, velocity):
+    n = vehicle.n_rotors
+    omega = np.zeros((1, n))
+    force, moment, thrust = rotor_loads(
+        vehicle, np.asarray([velocity], float), np.zeros((1, 3)), omega, omega, None
+    )
+    return force[0], moment[0], thrust[0]
+
+
+def test_stopped_rotor_drag_is_the_flat_plate_estimate(aircraft):
+    names = [r.name for r in aircraft.lift_rotors]
+    vehicle = build_vehicle(aircraft, stopped_rotors=names)
+    kind = aircraft.lift_rotors[0].kind
+    radius, chord, blades = 0.5 * kind.diameter_m, kind.chord_m, kind.blades
+    rho = vehicle.density_kg_m3
+    n = len(names)
+    # edgewise at 15 m/s: parked with one blade along the flow, the other two at ±60 deg, each
+    # with its profile drag on the velocity component across its span
+    q = 0.5 * rho * 15.0**2
+    edgewise = q * chord * radius * CD0 * sum(np.sin(np.radians(a)) ** 2 for a in (0, 120, 240))
+    force, _, thrust = _rotor_forces(vehicle, [15.0, 0.0, 0.0])
+    assert force[0] == pytest.approx(-n * edgewise, rel=1e-3)
+    assert force[1] == 0.0 and force[2] == 0.0
+    assert np.all(thrust == 0.0)
+    # straight down through the discs at 5 m/s: the blades as flat plates
+    q = 0.5 * rho * 5.0**2
+    normal = q * FLAT_PLATE_NORMAL_COEFFICIENT * blades * chord * radius
+    force, _, _ = _rotor_forces(vehicle, [0.0, 0.0, 5.0])
+    assert force[2] == pytest.approx(-n * normal, rel=1e-3)
+
+
+def test_stopped_rotor_drag_moment_is_its_force_at_the_hub(aircraft):
+    vehicle = build_vehicle(aircraft, stopped_rotors=["R1L"])
+    force, moment, _ = _rotor_forces(vehicle, [0.0, 0.0, 5.0])
+    powered = build_vehicle(aircraft)
+    # only R1L differs; the others turn at zero speed in both (no thrust at omega = 0)
+    f_p, m_p, _ = _rotor_forces(powered, [0.0, 0.0, 5.0])
+    arm = vehicle.rotor_position_m[0]
+    assert np.allclose(moment - m_p, np.cross(arm, force - f_p), atol=1e-12)
+
+
+def test_stopping_an_unknown_or_unequipped_rotor_is_refused(aircraft):
+    with pytest.raises(InputError, match="not lift rotors"):
+        build_vehicle(aircraft, stopped_rotors=["R9X"])
+
+
+def test_wing_borne_trim_balances_weight_with_wing_and_tail_lift(aircraft):
+    result = trim(aircraft, TrimCondition(speed_m_s=14.0, lift_rotors="stopped"))
+    assert result.lift_rotors == "stopped" and not result.interference
+    assert np.all(result.rotor_omega_rad_s == 0.0) and np.all(result.rotor_thrust_n == 0.0)
+    assert max(abs(v) for v in result.residuals.values()) < 1e-6
+    # independent balance from the coefficient tables: level flight at alpha = theta, so
+    # wing and tail lift (tail at alpha + tau * elevator) carry the weight less the pusher's
+    # vertical component
+    tables = aircraft.surface_tables
+    spec = {s.name: s for s in aircraft.spec.surfaces}
+    tau = next(c for c in aircraft.spec.control_surfaces if c.name == "elevator").effectiveness
+    alpha = result.alpha_deg
+    q = 0.5 * 1.225 * 14.0**2
+    wing = np.interp(alpha, tables["wing_fuselage"]["alpha_deg"], tables["wing_fuselage"]["cl"])
+    tail_alpha = alpha + tau * result.deflection_deg["elevator"]
+    tail = np.interp(
+        tail_alpha, tables["horizontal_tail"]["alpha_deg"], tables["horizontal_tail"]["cl"]
+    )
+    lift = q * (wing * spec["wing_fuselage"].area_m2 + tail * spec["horizontal_tail"].area_m2)
+    weight = aircraft.spec.mass.mass_kg * GRAVITY_M_S2
+    pusher_up = result.pusher_thrust_n.sum() * np.sin(np.radians(result.theta_deg))
+    drag_down = 0.0  # zero flight-path angle: drag is horizontal
+    assert lift * np.cos(np.radians(alpha - result.theta_deg)) + pusher_up - drag_down == (
+        pytest.approx(weight, rel=0.01)
+    )
+    assert result.deflection_deg["aileron"] == pytest.approx(0.0, abs=1e-9)
+    assert result.deflection_deg["rudder"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_trim_at_20_m_s_names_the_limit_that_prevents_it(aircraft):
+    with pytest.raises(AnalysisError) as error:
+        trim(aircraft, TrimCondition(speed_m_s=20.0, lift_rotors="auto"))
+    text = str(error.value)
+    assert "(lift rotors powered)" in text
+    assert "pusher PL needs" in text and "beyond omega_max 1000 rad/s (lift rotors stopped)" in text
+
+
+def test_wing_borne_trim_below_stall_speed_says_stall(aircraft):
+    with pytest.raises(AnalysisError, match="stall"):
+        trim(aircraft, TrimCondition(speed_m_s=10.0, lift_rotors="stopped"))
+
+
+def test_auto_keeps_the_powered_trim_where_it_exists(aircraft):
+    powered = trim(aircraft, TrimCondition(speed_m_s=6.0))
+    auto = trim(aircraft, TrimCondition(speed_m_s=6.0, lift_rotors="auto"))
+    assert auto.lift_rotors == "powered"
+    assert np.array_equal(auto.point.x_vehicle, powered.point.x_vehicle)
+    assert auto.point.x_vehicle.size == N_RIGID + 10
+
+
+def test_control_surface_on_unknown_surface_is_refused():
+    import yaml
+    from pydantic import ValidationError
+
+    data = yaml.safe_load((REFERENCE_MODEL / "aircraft.yaml").read_text())
+    data["control_surfaces"][0]["surfaces"] = ["tail"]
+    with pytest.raises(ValidationError, match="unknown surfaces"):
+        AircraftFile.model_validate(data)
+
+
+def test_trim_cli_wing_borne(capsys):
+    import json
+
+    from hqcert.cli.main import main
+
+    args = ["trim", str(REFERENCE_MODEL), "--speed-m-s", "14", "--lift-rotors", "stopped"]
+    assert main([*args, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["lift_rotors"] == "stopped"
+    assert all(r["thrust_n"] == 0.0 for r in out["rotors"])
+    assert set(out["control_surfaces_deg"]) == {"elevator", "aileron", "rudder"}
