@@ -2,7 +2,7 @@
 #
 # Every test, check and number below is re-expressed from the project reference
 # cs-fstd-h-tolerances.yaml (46 tests; the values of FAA 14 CFR Part 60 Appendix C Table C2A,
-# which shares its JAR-FSTD H lineage with EASA CS-FSTD(H)). hqcert.criteria.fidelity reads the
+# which shares its JAR-FSTD H lineage with EASA CS-FSTD(H)). hqcert.fidelity.tolerances reads the
 # file (load_tolerances) and applies it (band, compare_time_history, evaluate_test, free_response,
 # dynamic_stability, transport_delay).
 #
@@ -154,7 +154,7 @@ evtol_mapping:
       check gives the position in in (mm), give the inceptor position in that unit. For a
       fixed-pitch, variable-RPM vehicle whose augmented heave inceptor trims at neutral, each
       rotor's throttle (% of its maximum speed) is its collective: the founding study compares
-      per-rotor throttle with this ±5 % band, one check per rotor (hqcert.assess.fidelity).
+      per-rotor throttle with this ±5 % band, one check per rotor (hqcert.fidelity.cards).
   torque:
     evtol_quantity: total_shaft_power
     unit: percent

@@ -1,5 +1,5 @@
 # Flight test manoeuvres (FTMs) for hqcert: the pilot inputs that produce the metrics judged by the
-# criteria of ads33e.yaml. Read by hqcert.ftm.catalogue.load_catalogue().
+# criteria of ads33e.yaml. Read by hqcert.criteria.ftm_catalogue.load_catalogue().
 #
 # Each entry gives the input axis, the pilot input, the flight condition, the metrics it feeds and
 # the ids of the criteria in ads33e.yaml those metrics are judged against. The loader refuses an

@@ -1,5 +1,5 @@
 # EASA MOC VTOL.2135, Modified Handling Qualities Rating Method (MHQRM): minimum acceptable
-# handling-qualities ratings per phase of flight. Read by hqcert.criteria.mhqrm.load_mhqrm().
+# handling-qualities ratings per phase of flight. Read by hqcert.mhqrm.matrix.load_mhqrm().
 #
 # Every value below comes from the project reference mhqrm.yaml (shared reference, "MHQRM minimum
 # acceptable rating matrices"); nothing is added. Status words, as in hq-criteria.md:
@@ -19,7 +19,7 @@
 #
 # N1 = NOTE 1, N2 = NOTE 2 (see `notes`). The cells below encode it as `rating` (the minimum
 # acceptable rating; none for a NOTE 2 cell, whose rating comes from the note) and `notes`; the
-# semantics of each note are data in `notes.<id>.semantics` (hqcert.criteria.mhqrm applies them).
+# semantics of each note are data in `notes.<id>.semantics` (hqcert.mhqrm applies them).
 #
 # A cell is met when the rating is at least as good as `rating` (SAT > ADQ > CON > unacceptable).
 # `rating: n/a` (not used by the cruise table) marks a combination the matrix does not assess.

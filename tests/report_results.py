@@ -21,13 +21,13 @@ import control
 import numpy as np
 import pandas as pd
 
-from hqcert.assess.fidelity import FidelityCheck, FidelityResult
 from hqcert.assess.results import AssessmentResults, CheckResult, ConditionModes
 from hqcert.criteria.library import evaluate, levels, load_criteria
+from hqcert.fidelity.cards import FidelityCheck, FidelityResult
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.modes import modes
+from hqcert.statistics import level_probabilities, summary
 from hqcert.uncertainty.spec import UncertaintySpec
-from hqcert.uncertainty.statistics import level_probabilities, summary
 
 EVIL = "<script>alert('x')</script> & co"
 

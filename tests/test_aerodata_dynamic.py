@@ -7,13 +7,10 @@ import pytest
 from scipy import stats
 
 from aerodata_cases import NOISY, history, pitch_run, plunge_run, steady_run
-from hqcert.aerodata.dynamic import (
-    dynamic_derivatives,
-    frequency_study,
-    oscillation_data,
-    regression_derivatives,
-    separated_derivatives,
-)
+from hqcert.aerodata.dynamic import dynamic_derivatives, separated_derivatives
+from hqcert.aerodata.frequency_study import frequency_study
+from hqcert.aerodata.oscillation import oscillation_data
+from hqcert.aerodata.regression import regression_derivatives
 from hqcert.aerodata.synthetic import Disturbances, SyntheticAero, equivalent_derivatives
 from hqcert.errors import AnalysisError, InputError
 

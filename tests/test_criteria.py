@@ -15,10 +15,10 @@ import yaml
 from hqcert.criteria.library import (
     check_admissible,
     evaluate,
-    level_to_rating,
     load_criteria,
 )
 from hqcert.errors import InputError
+from hqcert.levels import level_to_rating
 from hqcert.resources import data_dir
 
 # §2 placeholder values: (omega_bw_rad_s, tau_p_s) of the Level 1/2 and Level 2/3 corners.

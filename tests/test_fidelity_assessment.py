@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 import yaml
 
-from hqcert.assess.fidelity import snapshot_test, time_history_test
 from hqcert.assess.plan import FidelityEntry
 from hqcert.cli.main import main
-from hqcert.criteria.fidelity import load_tolerances
 from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimCondition, trim
+from hqcert.fidelity.cards import snapshot_test, time_history_test
+from hqcert.fidelity.tolerances import load_tolerances
 from hqcert.ftm.signals import step
 from hqcert.resources import example_plan
 
@@ -190,8 +190,8 @@ def _frequency_reference(tmp_path, linear, gain_offset_db=0.0):
 def test_frequency_card_cost_is_zero_for_identical_and_known_for_an_offset(
     reference_aircraft, trims, tmp_path
 ):
-    from hqcert.assess.fidelity import frequency_test
     from hqcert.dynamics.linearize import linearize_closed_loop
+    from hqcert.fidelity.cards import frequency_test
 
     linear = linearize_closed_loop(reference_aircraft, trims[False])
     entry = _entry(kind="frequency_response", axis="pitch", test=None)

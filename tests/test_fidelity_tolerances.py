@@ -15,22 +15,16 @@ import numpy as np
 import pytest
 import yaml
 
-from hqcert.criteria.fidelity import (
+from hqcert.errors import InputError
+from hqcert.fidelity.bands import band, compare_snapshot, compare_time_history
+from hqcert.fidelity.evaluation import evaluate_test, transport_delay
+from hqcert.fidelity.free_response import free_response, response_features, zero_crossings
+from hqcert.fidelity.stability import NonOscillatoryResponse, dynamic_stability
+from hqcert.fidelity.tolerances import (
     ENGINEERING_REFERENCE_FRACTION,
     EvaluationContext,
-    NonOscillatoryResponse,
-    band,
-    compare_snapshot,
-    compare_time_history,
-    dynamic_stability,
-    evaluate_test,
-    free_response,
     load_tolerances,
-    response_features,
-    transport_delay,
-    zero_crossings,
 )
-from hqcert.errors import InputError
 from hqcert.metrics.modes import Mode
 from hqcert.resources import data_dir
 

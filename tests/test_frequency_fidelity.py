@@ -8,14 +8,14 @@ import math
 import numpy as np
 import pytest
 
-from hqcert.criteria.frequency_fidelity import (
+from hqcert.errors import InputError
+from hqcert.fidelity.frequency import (
     COST_EXCEEDED,
     MUAD_ENVELOPES,
     mismatch_cost,
     muad_check,
     theil_inequality,
 )
-from hqcert.errors import InputError
 
 OMEGA_RAD_S = np.geomspace(0.3, 30.0, 300)
 

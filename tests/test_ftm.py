@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 import yaml
 
+from hqcert.criteria.ftm_catalogue import load_catalogue
 from hqcert.criteria.library import load_criteria
 from hqcert.errors import InputError
-from hqcert.ftm.catalogue import load_catalogue
 from hqcert.ftm.signals import (
     SweepDesign,
     design_sweep,

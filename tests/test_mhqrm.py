@@ -11,19 +11,13 @@ import pytest
 import yaml
 
 from hqcert.criteria.library import evaluate, load_criteria
-from hqcert.criteria.mhqrm import (
-    CellInput,
-    ConfidenceRule,
-    CriterionOutcome,
-    evaluate_cell,
-    evaluate_matrix,
-    load_mhqrm,
-    rating_at_least,
-    rating_rank,
-    required_rating,
-    wilson_lower_bound,
-)
 from hqcert.errors import InputError
+from hqcert.mhqrm.cell import evaluate_cell
+from hqcert.mhqrm.confidence import ConfidenceRule, wilson_lower_bound
+from hqcert.mhqrm.evaluate import evaluate_matrix
+from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
+from hqcert.mhqrm.matrix import load_mhqrm, required_rating
+from hqcert.mhqrm.ratings import rating_at_least, rating_rank
 from hqcert.resources import data_dir
 
 # The cruise table as printed: failure → disturbance → (NFE, OFE, LFE); N1 NOTE 1, N2 NOTE 2.
@@ -478,12 +472,7 @@ def test_rests_on_marks_assumptions(sourced_matrix):
 
 def test_per_sample_levels_of_the_criteria_library_are_accepted(sourced_matrix):
     from hqcert.criteria import library
-    from hqcert.criteria.mhqrm import SAMPLE_UNDEFINED, SAMPLE_WORSE_THAN_LEVEL_3
 
-    assert (SAMPLE_UNDEFINED, SAMPLE_WORSE_THAN_LEVEL_3) == (
-        library.LEVEL_UNDEFINED,
-        library.LEVEL_WORSE,
-    )
     criterion = load_criteria().get(f"{MIL}.dutch_roll.cat_b")
     zeta = np.array([0.10, 0.05, 0.01, np.nan])  # Levels 1, 2, 3 and undefined at ωd = 2 rad/s
     codes = library.levels(

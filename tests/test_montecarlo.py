@@ -12,10 +12,10 @@ from scipy import stats
 from hqcert.criteria.library import levels, load_criteria
 from hqcert.errors import InputError
 from hqcert.model.linear import LinearModel, Signal
+from hqcert.statistics import level_probabilities
 from hqcert.uncertainty import montecarlo
 from hqcert.uncertainty.parametric import from_linear
 from hqcert.uncertainty.spec import UncertaintySpec
-from hqcert.uncertainty.statistics import level_probabilities
 
 CHART = "ads33e.bandwidth.pitch.hover.other_mte"  # Level 1/2: tau_p <= 0.2 s for w_BW >= 1.5
 

@@ -11,7 +11,8 @@ import pytest
 import scipy.io
 import yaml
 
-from hqcert.criteria.reference_data import (
+from hqcert.errors import InputError
+from hqcert.fidelity.reference_data import (
     UNITS,
     Alignment,
     ReferenceData,
@@ -19,7 +20,6 @@ from hqcert.criteria.reference_data import (
     load_reference,
     load_snapshots,
 )
-from hqcert.errors import InputError
 
 DT_S = 0.01
 KT_M_S = 1852.0 / 3600.0

@@ -17,7 +17,9 @@ import numpy as np
 import pytest
 from matplotlib import image
 
-from hqcert.criteria.mhqrm import CellInput, CriterionOutcome, evaluate_matrix, load_mhqrm
+from hqcert.mhqrm.evaluate import evaluate_matrix
+from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
+from hqcert.mhqrm.matrix import load_mhqrm
 from hqcert.report.write import render_html
 from report_results import EVIL, hand_built_results
 

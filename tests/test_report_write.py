@@ -6,8 +6,10 @@ import json
 
 import pytest
 
-from hqcert.criteria.mhqrm import CellInput, CriterionOutcome, evaluate_matrix, load_mhqrm
 from hqcert.errors import AnalysisError
+from hqcert.mhqrm.evaluate import evaluate_matrix
+from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
+from hqcert.mhqrm.matrix import load_mhqrm
 from hqcert.report import write
 from hqcert.report.write import OUTPUT_FILES, render_html, render_outputs, write_outputs
 from report_results import EVIL, hand_built_results

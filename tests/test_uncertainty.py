@@ -9,14 +9,15 @@ import pytest
 from pydantic import ValidationError
 from scipy import stats
 
-from hqcert.criteria.library import LEVEL_UNDEFINED, evaluate, levels, load_criteria
+from hqcert.criteria.library import evaluate, levels, load_criteria
 from hqcert.errors import InputError
+from hqcert.levels import LEVEL_UNDEFINED
 from hqcert.model.load import load_model
 from hqcert.resources import data_dir
+from hqcert.statistics import level_probabilities, rank_correlations, wilson_interval
 from hqcert.uncertainty.parameters import expand, perturbed
 from hqcert.uncertainty.sampling import correlate, seed_streams, to_values, unit_design
 from hqcert.uncertainty.spec import ParameterSpec, UncertaintySpec
-from hqcert.uncertainty.statistics import level_probabilities, rank_correlations, wilson_interval
 
 
 @pytest.fixture(scope="module")

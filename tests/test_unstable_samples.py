@@ -9,10 +9,11 @@ import pandas as pd
 import pytest
 
 from hqcert.assess.uncertainty import _check_probability
-from hqcert.criteria.library import LEVEL_UNDEFINED, load_criteria
+from hqcert.criteria.library import load_criteria
+from hqcert.levels import LEVEL_UNDEFINED
 from hqcert.metrics.stability import UNSTABLE_REAL_PART_1_S, unstable
+from hqcert.statistics import level_probabilities
 from hqcert.uncertainty.spec import UncertaintySpec
-from hqcert.uncertainty.statistics import level_probabilities
 
 CRITERION = "ads33e.bandwidth.pitch.hover.other_mte"
 

@@ -5,26 +5,20 @@ Load histories (:mod:`~hqcert.aerodata.loads`: DUST ``integral_loads``, CSV, HDF
 run descriptions (:mod:`~hqcert.aerodata.run`) become coefficient histories
 (:mod:`~hqcert.aerodata.coefficients`), steady means with autocorrelation-aware uncertainty
 and a convergence verdict (:mod:`~hqcert.aerodata.steady`), static derivatives with the linear
-range and stall (:mod:`~hqcert.aerodata.static`), dynamic derivatives by the single-point
-hysteresis method and by regression, with a frequency/amplitude study
-(:mod:`~hqcert.aerodata.dynamic`), and interference offsets with throttle corrections
+range and stall (:mod:`~hqcert.aerodata.static`), dynamic derivatives of forced oscillations
+(:mod:`~hqcert.aerodata.oscillation`) by the single-point hysteresis method
+(:mod:`~hqcert.aerodata.hysteresis`) and by regression (:mod:`~hqcert.aerodata.regression`),
+both on one run set (:mod:`~hqcert.aerodata.dynamic`), with a frequency/amplitude study
+(:mod:`~hqcert.aerodata.frequency_study`), and interference offsets with throttle corrections
 (:mod:`~hqcert.aerodata.interference`); :mod:`~hqcert.aerodata.tables` writes them in the
 model-file format. :mod:`~hqcert.aerodata.synthetic` generates load histories of a known model.
 """
 
 from hqcert.aerodata.coefficients import CoefficientHistory, coefficient_history
-from hqcert.aerodata.dynamic import (
-    DerivativeEstimate,
-    DynamicResult,
-    FrequencyStudy,
-    OscillationData,
-    dynamic_derivatives,
-    frequency_study,
-    hysteresis_derivatives,
-    oscillation_data,
-    regression_derivatives,
-    separated_derivatives,
-)
+from hqcert.aerodata.dynamic import DynamicResult, dynamic_derivatives, separated_derivatives
+from hqcert.aerodata.estimates import DerivativeEstimate
+from hqcert.aerodata.frequency_study import FrequencyStudy, frequency_study
+from hqcert.aerodata.hysteresis import hysteresis_derivatives
 from hqcert.aerodata.interference import InterferenceResult, interference_corrections
 from hqcert.aerodata.loads import (
     LoadHistory,
@@ -36,6 +30,8 @@ from hqcert.aerodata.loads import (
     write_dust_integral_loads,
     write_hdf5_loads,
 )
+from hqcert.aerodata.oscillation import OscillationData, oscillation_data
+from hqcert.aerodata.regression import regression_derivatives
 from hqcert.aerodata.run import (
     PitchOscillation,
     PlungeOscillation,

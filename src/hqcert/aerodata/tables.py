@@ -22,7 +22,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
-from hqcert.aerodata.dynamic import DerivativeEstimate
+from hqcert.aerodata.estimates import DerivativeEstimate
 from hqcert.aerodata.interference import InterferenceResult
 from hqcert.aerodata.static import SlopeEstimate, StaticDerivatives
 from hqcert.atomic import write_text_atomic

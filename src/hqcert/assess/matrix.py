@@ -18,8 +18,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from hqcert.criteria.mhqrm import CellInput, CriterionOutcome, evaluate_matrix, load_mhqrm
 from hqcert.errors import InputError
+from hqcert.mhqrm.evaluate import evaluate_matrix
+from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
+from hqcert.mhqrm.matrix import load_mhqrm
 
 
 def assess_mhqrm(plan, checks, uncertainty, failure_rows: dict[str, str]):

@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from hqcert.criteria.mhqrm import ConfidenceRule
+from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.model.files import read_yaml, validate
 from hqcert.uncertainty.spec import UncertaintySpec, load_uncertainty
 

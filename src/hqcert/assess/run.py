@@ -19,12 +19,10 @@ import numpy as np
 
 from hqcert import __version__
 from hqcert.assess.disturbances import transient_values, turbulence_response
-from hqcert.assess.fidelity import FidelityResult, run_fidelity
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
 from hqcert.assess.results import AssessmentResults, CheckResult, ConditionModes
 from hqcert.assess.uncertainty import RunOptions, apply_overrides, run_uncertainty, with_probability
-from hqcert.criteria.fidelity import load_tolerances
 from hqcert.criteria.library import (
     CriteriaLibrary,
     Criterion,
@@ -38,6 +36,8 @@ from hqcert.dynamics.failures import apply_failure, load_failures, mhqrm_failure
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import trim
 from hqcert.errors import AnalysisError, InputError
+from hqcert.fidelity.cards import FidelityResult, run_fidelity
+from hqcert.fidelity.tolerances import load_tolerances
 from hqcert.metrics import manoeuvres
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes

@@ -22,17 +22,18 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hqcert.criteria.frequency_fidelity import muad_check
-from hqcert.criteria.library import LEVEL_UNDEFINED, CriteriaLibrary, levels
+from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
 from hqcert.errors import InputError
+from hqcert.fidelity.frequency import muad_check
+from hqcert.levels import LEVEL_UNDEFINED
 from hqcert.metrics.analytic import ATTITUDE_AXES
+from hqcert.statistics import level_probabilities, rank_correlations, summary
 from hqcert.uncertainty import montecarlo
 from hqcert.uncertainty.nonlinear import nonlinear_path
 from hqcert.uncertainty.parametric import from_aircraft, resolve
 from hqcert.uncertainty.sampling import seed_streams
 from hqcert.uncertainty.spec import UncertaintySpec
-from hqcert.uncertainty.statistics import level_probabilities, rank_correlations, summary
 
 #: Checks the linear batch answers, and the metric columns each criterion input reads.
 LINEAR_CHECKS = ("bandwidth", "damping", "heave")

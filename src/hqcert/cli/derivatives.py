@@ -255,12 +255,9 @@ def _print_static(name, result, points) -> None:
 
 # ----------------------------------------------------------------------------- dynamic
 def _run_dynamic(args) -> int:
-    from hqcert.aerodata.dynamic import (
-        dynamic_derivatives,
-        frequency_study,
-        oscillation_data,
-        separated_derivatives,
-    )
+    from hqcert.aerodata.dynamic import dynamic_derivatives, separated_derivatives
+    from hqcert.aerodata.frequency_study import frequency_study
+    from hqcert.aerodata.oscillation import oscillation_data
     from hqcert.aerodata.tables import (
         derivative_rows,
         uncertainty_parameters,

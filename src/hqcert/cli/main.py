@@ -299,9 +299,9 @@ def _cmd_assess(args) -> int:
 
 def _fidelity_of_data(args, data_path: Path):
     """One fidelity test card of a reference data file (``hqcert fidelity DATA --test ID``)."""
-    from hqcert.assess.fidelity import run_fidelity
     from hqcert.assess.plan import FidelityEntry, FlightCondition
-    from hqcert.criteria.fidelity import load_tolerances
+    from hqcert.fidelity.cards import run_fidelity
+    from hqcert.fidelity.tolerances import load_tolerances
     from hqcert.model.load import load_model
     from hqcert.resources import data_dir
 
@@ -333,7 +333,7 @@ def _fidelity_of_data(args, data_path: Path):
 def _cmd_fidelity(args) -> int:
     from hqcert.assess.plan import load_plan
     from hqcert.assess.run import run_plan_fidelity
-    from hqcert.criteria.fidelity import load_tolerances
+    from hqcert.fidelity.tolerances import load_tolerances
     from hqcert.model.load import load_model
     from hqcert.resources import example_plan
 

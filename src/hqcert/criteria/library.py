@@ -57,6 +57,7 @@ from pydantic import (
 )
 
 from hqcert.errors import InputError
+from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 from hqcert.model.files import read_yaml, validate
 from hqcert.resources import data_dir
 from hqcert.validation import find_by_id
@@ -67,7 +68,6 @@ _CAVEATS: dict[str, str] = {
     "illustrative": "illustrative boundary, not a regulatory value",
     "provisional": "provisional boundary: single secondary source, verify against the standard",
 }
-_RATINGS: dict[int, str] = {1: "SAT", 2: "ADQ", 3: "CON"}
 _BLOCKS: dict[str, str] = {"chart": "chart", "threshold": "limits", "table": "table"}
 # The bundled criteria files that load_criteria() reads by default, in order.
 REQUIREMENTS_FILES = ("ads33e.yaml", "mil-f-8785c.yaml", "applicant-assumptions.yaml")
@@ -866,15 +866,6 @@ def check_admissible(criterion: Criterion, strict: bool) -> None:
         )
 
 
-def level_to_rating(level: int | None) -> str | None:
-    """MHQRM rating of a Level: 1 → ``"SAT"``, 2 → ``"ADQ"``, 3 → ``"CON"``, ``None`` → ``None``."""
-    if level is None:
-        return None
-    if level not in _RATINGS:
-        raise ValueError(f"level must be 1, 2, 3 or None, got {level!r}")
-    return _RATINGS[level]
-
-
 def evaluate(
     criterion: Criterion, values: Mapping[str, float | None], *, row: str | None = None
 ) -> LevelResult:
@@ -961,10 +952,6 @@ def _range_text(extent: Range) -> str:
     if extent.min is None:
         return f"≤ {extent.max:g}"
     return f"{extent.min:g} to {extent.max:g}"
-
-
-#: Codes of :func:`levels`: 1, 2, 3 the Level; these two for no Level.
-LEVEL_UNDEFINED, LEVEL_WORSE = 0, 4
 
 
 def levels(

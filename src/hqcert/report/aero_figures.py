@@ -19,7 +19,8 @@ import numpy as np
 from matplotlib.figure import Figure
 from scipy import stats
 
-from hqcert.aerodata.dynamic import DynamicResult, FrequencyStudy
+from hqcert.aerodata.dynamic import DynamicResult
+from hqcert.aerodata.frequency_study import FrequencyStudy
 from hqcert.aerodata.interference import InterferenceResult
 from hqcert.aerodata.static import StaticDerivatives
 from hqcert.report.figures import _RC, _svg

@@ -11,7 +11,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
-from hqcert.criteria.library import LEVEL_UNDEFINED, LEVEL_WORSE
+from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 from hqcert.metrics.bandwidth import BandwidthResult
 
 _RC = {

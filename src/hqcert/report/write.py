@@ -205,7 +205,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
     results : AssessmentResults
         The assessment.
     mhqrm : MatrixResults or dict, optional
-        MHQRM matrix results (:func:`hqcert.criteria.mhqrm.evaluate_matrix`); by default
+        MHQRM matrix results (:func:`hqcert.mhqrm.evaluate.evaluate_matrix`); by default
         ``results.mhqrm`` when the results carry one. The report shows the matrix section
         only when present.
     document : dict, optional

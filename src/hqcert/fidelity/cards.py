@@ -18,11 +18,12 @@ from pathlib import Path
 
 import numpy as np
 
-from hqcert.criteria.fidelity import FstdTest, band, compare_snapshot, compare_time_history
-from hqcert.criteria.reference_data import align, load_reference, load_snapshots
 from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimResult, trim
 from hqcert.errors import InputError
+from hqcert.fidelity.bands import band, compare_snapshot, compare_time_history
+from hqcert.fidelity.reference_data import align, load_reference, load_snapshots
+from hqcert.fidelity.tolerances import FstdTest
 from hqcert.ftm.signals import step
 from hqcert.model.load import Aircraft
 
@@ -294,8 +295,8 @@ def frequency_test(
 ) -> FidelityResult:
     """Mismatch of the linearised model's exact response against a reference (identified)
     frequency response: Tischler cost J with coherence weighting, and the MUAD envelopes."""
-    from hqcert.criteria.frequency_fidelity import mismatch_cost, muad_check
     from hqcert.dynamics.linearize import linearize_closed_loop
+    from hqcert.fidelity.frequency import mismatch_cost, muad_check
 
     ref = load_frequency_reference(reference_path)
     output, pilot = AXIS_CHANNELS[spec.axis]

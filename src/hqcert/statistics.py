@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from hqcert.criteria.library import LEVEL_UNDEFINED, LEVEL_WORSE
+from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 
 #: Sample fractions at which the running estimates are reported (convergence history).
 HISTORY_FRACTIONS = (0.125, 0.25, 0.5, 0.75, 1.0)
