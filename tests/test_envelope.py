@@ -197,3 +197,64 @@ def test_trim_cli_wing_borne(capsys):
     assert out["lift_rotors"] == "stopped"
     assert all(r["thrust_n"] == 0.0 for r in out["rotors"])
     assert set(out["control_surfaces_deg"]) == {"elevator", "aileron", "rudder"}
+
+
+def test_corridor_edges_trim_inside_and_fail_outside_with_their_reason(aircraft):
+    from hqcert.dynamics.corridor import edge_kind, transition_corridor
+
+    corridor = transition_corridor(
+        aircraft, [12.0], pitch_grid_deg=[-7.5, -2.5, 2.5, 7.5], resolution_deg=1.0
+    )
+    (entry,) = corridor.speeds
+    assert entry.theta_min_deg < 0.0 < entry.theta_max_deg
+    for theta in (entry.theta_min_deg, entry.theta_max_deg):
+        trim(aircraft, TrimCondition(speed_m_s=12.0, pitch_deg=theta))
+    with pytest.raises(AnalysisError, match="below omega_min"):
+        trim(aircraft, TrimCondition(speed_m_s=12.0, pitch_deg=entry.theta_max_deg + 1.0))
+    assert edge_kind(entry.high_reason) == "lift rotor below omega_min"
+    assert edge_kind(entry.low_reason) == "pusher negative thrust"
+    wing_borne = trim(aircraft, TrimCondition(speed_m_s=12.0, lift_rotors="stopped"))
+    assert entry.wing_borne_theta_deg == pytest.approx(wing_borne.theta_deg)
+    data = corridor.to_dict()
+    assert data["speeds"][0]["high_kind"] == "lift rotor below omega_min"
+    assert data["stall_angle_deg"] == 8.0
+
+
+def test_cruise_short_period_and_dutch_roll_judged_against_mil_f_8785c(aircraft):
+    from hqcert.assess.cruise import judge_cruise_modes
+    from hqcert.dynamics.linearize import linearize_bare_airframe
+
+    result = trim(aircraft, TrimCondition(speed_m_s=14.0, lift_rotors="stopped"))
+    judged = {r.mode: r for r in judge_cruise_modes(aircraft, result).results}
+    assert {"short_period", "dutch_roll", "phugoid", "roll_subsidence", "spiral"} <= set(judged)
+    # second method: the decoupled longitudinal (u, w, q, theta) and lateral (v, p, r, phi)
+    # four-state models of the same linearisation, their fastest oscillation
+    model = linearize_bare_airframe(aircraft, result)
+    names = model.state_names
+
+    def approximate(states):
+        index = [names.index(s) for s in states]
+        poles = np.linalg.eigvals(model.A[np.ix_(index, index)])
+        pole = poles[np.argmax(poles.imag)]
+        return -pole.real / abs(pole), abs(pole)
+
+    for mode, states, tolerance in (
+        ("short_period", ("u", "w", "q", "theta"), 0.02),
+        ("dutch_roll", ("v", "p", "r", "phi"), 0.02),
+    ):
+        zeta, omega = approximate(states)
+        assert judged[mode].quantities["zeta"] == pytest.approx(zeta, rel=tolerance)
+        assert judged[mode].quantities["omega_n_rad_s"] == pytest.approx(omega, rel=tolerance)
+        assert judged[mode].level.level in (1, 2, 3)
+        assert judged[mode].level.status == "provisional"
+    # Category B short period: Level 1 for 0.30 <= zeta <= 2.0
+    assert (judged["short_period"].level.level == 1) == (
+        0.30 <= judged["short_period"].quantities["zeta"] <= 2.0
+    )
+
+
+def test_cruise_criteria_refuse_a_powered_trim(aircraft):
+    from hqcert.assess.cruise import judge_cruise_modes
+
+    with pytest.raises(InputError, match="wing-borne"):
+        judge_cruise_modes(aircraft, trim(aircraft, TrimCondition(speed_m_s=6.0)))

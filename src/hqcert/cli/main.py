@@ -115,6 +115,14 @@ def build_parser() -> argparse.ArgumentParser:
                 default="closed_loop",
             )
 
+    cor = sub.add_parser("corridor", help="transition corridor: pitch range that trims per speed")
+    cor.add_argument("model", help="aircraft.yaml or its folder")
+    cor.add_argument(
+        "--speed-m-s", type=float, nargs="+", default=[0.0, 4.0, 8.0, 12.0, 14.0, 16.0, 20.0]
+    )
+    cor.add_argument("--plot", help="write the corridor plot (.png, .svg or .pdf)")
+    cor.add_argument("--json", action="store_true")
+
     fid = sub.add_parser("fidelity", help="CS-FSTD(H) fidelity tests of a plan or one data file")
     fid.add_argument(
         "plan",
@@ -530,8 +538,35 @@ def _cmd_linearize(args) -> int:
     return EXIT_OK
 
 
+def _cmd_corridor(args) -> int:
+    from hqcert.dynamics.corridor import edge_kind, transition_corridor
+    from hqcert.model.load import load_model
+
+    corridor = transition_corridor(load_model(args.model), args.speed_m_s)
+    if args.plot:
+        corridor.plot(args.plot)
+    if args.json:
+        print(json.dumps(corridor.to_dict(), indent=2))
+        return EXIT_OK
+
+    def deg(value):
+        return "—" if value is None else f"{value:.1f}"
+
+    print(
+        f"{'speed_m_s':>9s} {'theta_min':>9s} {'theta_max':>9s}  low edge / high edge; wing-borne"
+    )
+    for s in corridor.speeds:
+        wing = deg(s.wing_borne_theta_deg) if s.wing_borne_reason is None else "none"
+        print(
+            f"{s.speed_m_s:9g} {deg(s.theta_min_deg):>9s} {deg(s.theta_max_deg):>9s}  "
+            f"{edge_kind(s.low_reason)} / {edge_kind(s.high_reason)}; theta {wing}"
+        )
+    return EXIT_OK
+
+
 _COMMANDS = {
     "assess": _cmd_assess,
+    "corridor": _cmd_corridor,
     "schema": _cmd_schema,
     "modes": _cmd_modes,
     "bandwidth": _cmd_bandwidth,

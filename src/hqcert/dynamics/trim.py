@@ -523,7 +523,14 @@ def _limit_hint(vehicle: Vehicle, x: np.ndarray) -> str:
             )
     push = x[vehicle.pusher_slice]
     for i, name in enumerate(vehicle.pusher_names):
-        if push[i] > vehicle.pusher_omega_max_rad_s[i]:
+        advance, ct, _ = vehicle.pusher_tables[i]
+        j = x[0] / max(push[i] / (2 * np.pi) * vehicle.pusher_diameter_m[i], 1e-9)
+        if push[i] < 0.0 or (ct[-1] < 0.0 and j > np.interp(0.0, -ct, advance)):
+            problems.append(
+                f"pusher {name} would need negative thrust (windmilling at J {min(j, 99):.2f}, "
+                "beyond its zero-thrust advance ratio)"
+            )
+        elif push[i] > vehicle.pusher_omega_max_rad_s[i]:
             problems.append(
                 f"pusher {name} at {push[i]:.0f} rad/s beyond omega_max "
                 f"{vehicle.pusher_omega_max_rad_s[i]:.0f}"
