@@ -15,6 +15,26 @@ import numpy as np
 
 from hqcert.errors import InputError
 
+SAMPLE_COUNT_RANGE = (2, 10_000_000)
+"""Fewest and most Monte Carlo samples of one run."""
+
+PADE_ORDER_RANGE = (1, 10)
+"""Orders of the Padé approximation closing a pure delay."""
+
+
+def inclination_deg(value, field: str) -> float:
+    """A pitch or flight-path angle [deg]: finite and strictly between -90 and 90."""
+    return bounded_float(value, field, low=-90.0, high=90.0, open_low=True, open_high=True)
+
+
+def altitude_m(value, field: str) -> float:
+    """An altitude [m] inside the atmosphere model's range (:data:`ALTITUDE_RANGE_M`)."""
+    return bounded_float(value, field, low=ALTITUDE_RANGE_M[0], high=ALTITUDE_RANGE_M[1])
+
+
+ALTITUDE_RANGE_M = (-1000.0, 11000.0)
+"""Altitudes where the troposphere model holds [m] (down to 1 km below sea level)."""
+
 
 def finite_float(value, field: str) -> float:
     """``value`` as a finite float (booleans refused), else :class:`InputError`."""
@@ -66,12 +86,19 @@ def bounded_float(
     below = low is not None and (number < low or (open_low and number == low))
     above = high is not None and (number > high or (open_high and number == high))
     if below or above:
-        left = "(" if open_low else "["
-        right = ")" if open_high else "]"
-        lo = "-inf" if low is None else f"{low:g}"
-        hi = "inf" if high is None else f"{high:g}"
-        raise InputError(f"must be within {left}{lo}, {hi}{right}, got {number:g}", field=field)
+        raise InputError(
+            f"must be {_interval(low, high, open_low, open_high)}, got {number:g}", field=field
+        )
     return number
+
+
+def _interval(low, high, open_low: bool, open_high: bool) -> str:
+    """``> 0``, ``<= 1``, ``within (-90, 90)``: the words for a range."""
+    if high is None:
+        return f"{'>' if open_low else '>='} {low:g}"
+    if low is None:
+        return f"{'<' if open_high else '<='} {high:g}"
+    return f"within {'(' if open_low else '['}{low:g}, {high:g}{')' if open_high else ']'}"
 
 
 def probability(value, field: str) -> float:
@@ -91,11 +118,8 @@ def count(value, field: str, *, low: int = 0, high: int | None = None) -> int:
     if not exact:
         raise InputError(f"must be an integer, got {value!r}", field=field)
     if number < low or (high is not None and number > high):
-        top = "" if high is None else f"..{high}"
-        raise InputError(
-            f"must be an integer in {low}{top}" + ("" if top else " or more") + f", got {number}",
-            field=field,
-        )
+        bounds = f">= {low}" if high is None else f"in {low}..{high}"
+        raise InputError(f"must be an integer {bounds}, got {number}", field=field)
     return number
 
 

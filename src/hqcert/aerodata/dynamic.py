@@ -50,6 +50,7 @@ from hqcert.aerodata.oscillation import OscillationData, oscillation_data
 from hqcert.aerodata.regression import regression_derivatives
 from hqcert.aerodata.run import RunDescription
 from hqcert.errors import AnalysisError
+from hqcert.validation import count, probability
 
 
 @dataclass(frozen=True)
@@ -142,6 +143,8 @@ def dynamic_derivatives(
     -------
     DynamicResult
     """
+    confidence = probability(confidence, "confidence")
+    skip_cycles = count(skip_cycles, "skip_cycles")
     data = (
         history
         if isinstance(history, OscillationData)
@@ -182,6 +185,7 @@ def separated_derivatives(
     covariance: str = "hac",
 ) -> DynamicResult:
     """q and α̇ derivatives from pitch and plunge runs at one α0 and reduced frequency."""
+    confidence = probability(confidence, "confidence")
     kinds = {c.run.motion.kind for c in cases}
     if kinds != {"pitch", "plunge"}:
         raise AnalysisError("separating q and α̇ needs at least one pitch and one plunge run")

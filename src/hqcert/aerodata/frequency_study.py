@@ -12,6 +12,7 @@ from scipy import optimize, stats
 from hqcert.aerodata.dynamic import DynamicResult
 from hqcert.aerodata.estimates import DerivativeEstimate, derivative_estimate
 from hqcert.errors import AnalysisError
+from hqcert.validation import probability
 
 
 @dataclass(frozen=True)
@@ -266,6 +267,7 @@ def fit_lag_model(
 ) -> LagFit | None:
     """First-order lag fit across reduced frequencies (see the module text); None with fewer
     than three distinct reduced frequencies."""
+    confidence = probability(confidence, "confidence")
     pitch = [r for r in results if r.motion == "pitch"]
     a_name, r_name = f"{coefficient}_alpha_per_rad", f"{coefficient}_q_per_rad"
     pitch = [r for r in pitch if a_name in r.regression and r_name in r.regression]
@@ -358,6 +360,8 @@ def frequency_study(
     AnalysisError
         No pitch runs, or runs at different α0.
     """
+    significance = probability(significance, "significance")
+    confidence = probability(confidence, "confidence")
     pitch = [r for r in results if r.motion == "pitch"]
     if not pitch:
         raise AnalysisError("a frequency study needs pitch-oscillation runs")

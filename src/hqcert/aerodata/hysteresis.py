@@ -8,6 +8,7 @@ import numpy as np
 
 from hqcert.aerodata.estimates import DerivativeEstimate, derivative_estimate
 from hqcert.aerodata.oscillation import OscillationData, rate_name
+from hqcert.validation import probability
 
 LOOP_BINS = 72
 
@@ -56,6 +57,7 @@ def hysteresis_derivatives(
     half_thickness : dict of str to tuple of float
         Per coefficient the half-thicknesses Δ of each cycle.
     """
+    confidence = probability(confidence, "confidence")
     run = data.run
     scale = np.radians(run.alpha_amplitude_deg) * run.reduced_frequency
     estimates, thickness = {}, {}

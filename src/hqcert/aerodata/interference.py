@@ -35,6 +35,7 @@ from scipy import stats
 
 from hqcert.aerodata.steady import SteadyLoads
 from hqcert.errors import AnalysisError, InputError
+from hqcert.validation import positive_float, probability
 
 
 @dataclass(frozen=True)
@@ -234,6 +235,8 @@ def interference_corrections(
     AnalysisError
         Nothing to compare.
     """
+    confidence = probability(confidence, "confidence")
+    tolerance_pct = positive_float(tolerance_pct, "tolerance_pct")
     names = tuple(rotor_names)
     n = len(names)
     rotors = dict(rotors or {})

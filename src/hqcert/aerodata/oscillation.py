@@ -15,6 +15,7 @@ from hqcert.aerodata.steady import (
     detect_spikes,
 )
 from hqcert.errors import InputError
+from hqcert.validation import count
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,7 @@ def oscillation_data(
         A steady run, a record with fewer than ``skip_cycles + 2`` periods after the analysis
         start, or a frame motion that does not match the description.
     """
+    skip_cycles = count(skip_cycles, "skip_cycles")
     if not run.is_oscillation:
         raise InputError(
             "dynamic derivatives need a pitch or plunge oscillation, the run is steady",

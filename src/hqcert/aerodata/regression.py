@@ -16,6 +16,7 @@ from hqcert.aerodata.steady import (
     remove_harmonics,
 )
 from hqcert.errors import AnalysisError
+from hqcert.validation import probability
 
 
 def hac_bandwidth(t_s: np.ndarray, residual: np.ndarray) -> int:
@@ -102,6 +103,7 @@ def regression_derivatives(
     AnalysisError
         Runs at different α0 or reduced frequency, or too few cycles for the covariance.
     """
+    confidence = probability(confidence, "confidence")
     if not cases:
         raise AnalysisError("no oscillation runs given")
     if covariance not in ("hac", "cycles"):

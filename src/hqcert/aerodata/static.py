@@ -30,6 +30,7 @@ from scipy import stats
 
 from hqcert.aerodata.steady import SteadyLoads
 from hqcert.errors import AnalysisError
+from hqcert.validation import probability
 
 COEFFICIENTS_BY_VARIABLE = {"alpha": ("cl", "cd", "cm"), "beta": ("cy", "croll", "cn")}
 FIT_DEGREE = {"cd": 2}
@@ -347,6 +348,7 @@ def static_derivatives(
     AnalysisError
         Fewer than three usable angles, repeated angles, or a sweep of both α and β.
     """
+    confidence = probability(confidence, "confidence")
     if not points:
         raise AnalysisError("no steady runs to build a sweep from")
     if variable is None:

@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pydantic
 
 from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
@@ -28,6 +29,7 @@ from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
 from hqcert.levels import LEVEL_UNDEFINED
 from hqcert.metrics.analytic import ATTITUDE_AXES
+from hqcert.model.files import validation_error_to_input_error
 from hqcert.statistics import level_probabilities, rank_correlations, summary
 from hqcert.uncertainty import montecarlo
 from hqcert.uncertainty.nonlinear import nonlinear_path
@@ -513,4 +515,7 @@ def apply_overrides(spec: UncertaintySpec | None, samples: int | None, seed: int
     if spec is None:
         raise InputError("--samples/--seed need an uncertainty specification in the plan")
     update = {k: v for k, v in (("samples", samples), ("seed", seed)) if v is not None}
-    return UncertaintySpec.model_validate({**spec.model_dump(), **update})
+    try:
+        return UncertaintySpec.model_validate({**spec.model_dump(), **update})
+    except pydantic.ValidationError as exc:
+        raise validation_error_to_input_error(exc, "command line") from None

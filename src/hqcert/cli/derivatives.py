@@ -12,6 +12,7 @@ import json
 import sys
 from pathlib import Path
 
+from hqcert.cli import options
 from hqcert.errors import InputError
 
 EXIT_OK, EXIT_FAILED_CHECK = 0, 1
@@ -43,7 +44,9 @@ def add_parser(sub) -> None:
             + (" (a folder for the interference tables)" if name == "interference" else ""),
         )
         p.add_argument("--svg", help="figure to write (SVG)")
-        p.add_argument("--confidence", type=float, default=0.95, help="interval level")
+        p.add_argument(
+            "--confidence", type=options.probability, default=0.95, help="interval level"
+        )
         if name in ("static", "dynamic"):
             p.add_argument("--surface", help="model surface name, for uncertainty paths")
             p.add_argument("--uncertainty", help="YAML of uncertainty-specification entries")
@@ -51,7 +54,7 @@ def add_parser(sub) -> None:
             p.add_argument("--variable", choices=["alpha", "beta"], help="swept angle")
             p.add_argument(
                 "--seed-deg",
-                type=float,
+                type=options.finite,
                 default=0.0,
                 help="angle where the linear range starts growing and the "
                 "derivatives are taken [deg]",
@@ -62,11 +65,11 @@ def add_parser(sub) -> None:
                 help="use runs whose convergence verdict failed",
             )
         if name == "dynamic":
-            p.add_argument("--skip-cycles", type=int, default=1)
+            p.add_argument("--skip-cycles", type=options.integer(0), default=1)
             p.add_argument("--covariance", choices=["hac", "cycles"], default="hac")
             p.add_argument(
                 "--significance",
-                type=float,
+                type=options.probability,
                 default=0.01,
                 help="family-wise level of the frequency/amplitude tests",
             )
@@ -76,10 +79,10 @@ def add_parser(sub) -> None:
             )
             p.add_argument(
                 "--thrust-per-pct-n",
-                type=float,
+                type=options.positive,
                 help="thrust–throttle slope [N/%%] (default: from the trimmed model)",
             )
-            p.add_argument("--tolerance-pct", type=float, default=5.0)
+            p.add_argument("--tolerance-pct", type=options.positive, default=5.0)
 
 
 # ----------------------------------------------------------------------------- inputs

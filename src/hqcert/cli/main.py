@@ -10,27 +10,40 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import signal
 import sys
 from pathlib import Path
 
 from hqcert import __version__
-from hqcert.errors import AnalysisError, InputError
+from hqcert.cli import options
+from hqcert.errors import AnalysisError, InputError, token
+from hqcert.validation import PADE_ORDER_RANGE, SAMPLE_COUNT_RANGE
 
 EXIT_OK, EXIT_FAILED_CHECK, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 
 
 def _numbers(text: str) -> list[float]:
     try:
-        return [float(v) for v in text.replace(",", " ").split()]
+        values = [float(v) for v in text.replace(",", " ").split()]
     except ValueError:
         raise argparse.ArgumentTypeError(
-            f"expected numbers separated by commas or spaces, got {text!r}"
+            f"expected numbers separated by commas or spaces, got {token(text)}"
         ) from None
+    if not values or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected finite numbers, got {token(text)}")
+    return values
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (exit 2): the usage text is what ``--help`` is for."""
+
+    def error(self, message: str):
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="hqcert", description=("Handling-qualities certification evidence for eVTOL aircraft.")
     )
     parser.add_argument("--version", action="version", version=f"hqcert {__version__}")
@@ -41,8 +54,12 @@ def build_parser() -> argparse.ArgumentParser:
     assess.add_argument("plan", nargs="?", help="plan file (default: the bundled example)")
     assess.add_argument("--output", "-o", help="output folder (default: reports/<plan name>)")
     mc = assess.add_argument_group("Monte Carlo (needs an uncertainty specification in the plan)")
-    mc.add_argument("--samples", type=int, help="number of samples (overrides the plan)")
-    mc.add_argument("--seed", type=int, help="random seed (overrides the plan)")
+    mc.add_argument(
+        "--samples",
+        type=options.integer(*SAMPLE_COUNT_RANGE),
+        help="number of samples (overrides the plan)",
+    )
+    mc.add_argument("--seed", type=options.integer(0), help="random seed (overrides the plan)")
     mc.add_argument(
         "--executor",
         choices=["serial", "process", "dask"],
@@ -50,7 +67,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="where batches run (the numbers do not depend on it; default serial)",
     )
     mc.add_argument("--scheduler", help="Dask scheduler address (default: a local cluster)")
-    mc.add_argument("--workers", type=int, help="local worker processes (default: CPU count)")
+    mc.add_argument(
+        "--workers", type=options.integer(1), help="local worker processes (default: CPU count)"
+    )
     mc.add_argument(
         "--resume",
         metavar="FOLDER",
@@ -64,7 +83,10 @@ def build_parser() -> argparse.ArgumentParser:
     modes = sub.add_parser("modes", help="eigenvalues of a linear model or of an aircraft at hover")
     modes.add_argument("file", help="linear-model file (.yaml, .mat) or aircraft.yaml / folder")
     modes.add_argument(
-        "--pade-order", type=int, default=3, help="Padé order closing internal delays (default 3)"
+        "--pade-order",
+        type=options.integer(*PADE_ORDER_RANGE),
+        default=3,
+        help="Padé order closing internal delays (default 3)",
     )
     modes.add_argument("--json", action="store_true")
 
@@ -76,7 +98,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd.add_argument("model", help="aircraft.yaml or its folder")
         cmd.add_argument(
             "--speed-m-s",
-            type=float,
+            type=options.non_negative,
             nargs="+" if name == "linearize" else None,
             default=[0.0] if name == "linearize" else 0.0,
             help="airspeed [m/s]" + (" (several: a speed schedule)" if name == "linearize" else ""),
@@ -86,12 +108,12 @@ def build_parser() -> argparse.ArgumentParser:
             choices=["on", "off"],
             help="rotor-wake interference (default: as the model file says)",
         )
-        cmd.add_argument("--flight-path-deg", type=float, default=0.0)
-        cmd.add_argument("--turn-rate-deg-s", type=float, default=0.0)
-        cmd.add_argument("--altitude-m", type=float, default=0.0)
+        cmd.add_argument("--flight-path-deg", type=options.inclination_deg, default=0.0)
+        cmd.add_argument("--turn-rate-deg-s", type=options.finite, default=0.0)
+        cmd.add_argument("--altitude-m", type=options.altitude_m, default=0.0)
         cmd.add_argument(
             "--pitch-deg",
-            type=float,
+            type=options.inclination_deg,
             help="prescribed pitch attitude in forward flight (pusher solved)",
         )
         cmd.add_argument(
@@ -133,7 +155,10 @@ def build_parser() -> argparse.ArgumentParser:
     fid.add_argument("--test", help="with a data file: the CS-FSTD(H) test id (e.g. 2.b.1)")
     fid.add_argument("--model", help="with a data file: aircraft model (default: the example's)")
     fid.add_argument(
-        "--speed-m-s", type=float, default=0.0, help="with a data file: trim airspeed [m/s]"
+        "--speed-m-s",
+        type=options.non_negative,
+        default=0.0,
+        help="with a data file: trim airspeed [m/s]",
     )
     fid.add_argument(
         "--interference",
@@ -147,9 +172,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="with a time history: compared model signals",
     )
     fid.add_argument("--input", default="d_lon", help="with a time history: the stepped input")
-    fid.add_argument("--amplitude-pct", type=float, default=20.0)
-    fid.add_argument("--start-s", type=float, default=1.0)
-    fid.add_argument("--duration-s", type=float, default=5.0)
+    fid.add_argument("--amplitude-pct", type=options.finite, default=20.0)
+    fid.add_argument("--start-s", type=options.non_negative, default=1.0)
+    fid.add_argument("--duration-s", type=options.positive, default=5.0)
     fid.add_argument("--json", action="store_true")
 
     bw = sub.add_parser("bandwidth", help="ADS-33E bandwidth and phase delay")
@@ -158,7 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bw.add_argument("--num", type=_numbers, help="numerator coefficients, highest power first")
     bw.add_argument("--den", type=_numbers, help="denominator coefficients, highest power first")
-    bw.add_argument("--delay", type=float, default=0.0, help="pure time delay [s]")
+    bw.add_argument("--delay", type=options.non_negative, default=0.0, help="pure time delay [s]")
     bw.add_argument("--response-type", choices=["rate", "acah"], default="rate")
     bw.add_argument("--input", help="input name (with a model file)")
     bw.add_argument("--output", help="output name (with a model file)")
@@ -169,7 +194,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bw.add_argument(
         "--band",
-        type=float,
+        type=options.positive,
         nargs=2,
         metavar=("LO", "HI"),
         default=(0.1, 100.0),
@@ -276,12 +301,6 @@ def _cmd_assess(args) -> int:
     from hqcert.resources import example_plan
 
     plan_path = Path(args.plan) if args.plan else example_plan()
-    for name in ("samples", "workers"):
-        value = getattr(args, name)
-        if value is not None and value < 1:
-            raise InputError(f"--{name} must be at least 1, got {value}")
-    if args.seed is not None and args.seed < 0:
-        raise InputError(f"--seed must be >= 0, got {args.seed}")
     options = RunOptions(
         executor=args.executor,
         scheduler=args.scheduler,
@@ -307,14 +326,17 @@ def _cmd_assess(args) -> int:
 
 def _fidelity_of_data(args, data_path: Path):
     """One fidelity test card of a reference data file (``hqcert fidelity DATA --test ID``)."""
+    import pydantic
+
     from hqcert.assess.plan import FidelityEntry, FlightCondition
     from hqcert.fidelity.cards import run_fidelity
     from hqcert.fidelity.tolerances import load_tolerances
+    from hqcert.model.files import validation_error_to_input_error
     from hqcert.model.load import load_model
     from hqcert.resources import data_dir
 
     kind = "snapshot" if data_path.suffix in (".yaml", ".yml") else "time_history"
-    entry = FidelityEntry(
+    fields = dict(
         id=data_path.stem,
         test=args.test,
         condition="data",
@@ -331,6 +353,10 @@ def _fidelity_of_data(args, data_path: Path):
         if kind == "time_history"
         else None,
     )
+    try:
+        entry = FidelityEntry(**fields)
+    except pydantic.ValidationError as exc:
+        raise validation_error_to_input_error(exc, "command line") from None
     condition = FlightCondition(name="data", speed_m_s=args.speed_m_s)
     model = Path(args.model) if args.model else data_dir("models") / "polimi-evtol"
     return run_fidelity(
@@ -415,6 +441,8 @@ def _cmd_bandwidth(args) -> int:
 
     from hqcert.metrics.bandwidth import bandwidth
 
+    if not args.band[0] < args.band[1]:
+        raise InputError(f"--band LO HI needs LO < HI, got {args.band[0]:g} {args.band[1]:g}")
     if args.file is not None:
         if args.num is not None or args.den is not None:
             raise InputError("give either a model file or --num/--den, not both")

@@ -12,7 +12,7 @@ GAS_CONSTANT_J_KG_K = 287.05287
 
 
 def density_kg_m3(altitude_m: float | np.ndarray) -> float | np.ndarray:
-    """ISA air density in the troposphere (0–11 km) [kg/m^3].
+    """ISA air density in the troposphere (0–11 km, used from -1 km) [kg/m^3].
 
     Parameters
     ----------

@@ -36,6 +36,7 @@ from hqcert.dynamics.vehicle import (
 )
 from hqcert.errors import AnalysisError, InputError
 from hqcert.model.load import Aircraft
+from hqcert.validation import altitude_m, inclination_deg
 
 THROTTLE_NOTE = "throttle = 100 · omega / omega_max (the ESC speed command)"
 
@@ -90,12 +91,14 @@ class TrimCondition:
                 raise InputError(f"{name} must be finite")
         if self.speed_m_s < 0:
             raise InputError("speed_m_s must be >= 0")
+        altitude_m(self.altitude_m, "altitude_m")
+        inclination_deg(self.flight_path_deg, "flight_path_deg")
         if not 0.0 <= self.pusher_throttle_pct <= 100.0:
             raise InputError("pusher_throttle_pct must be within 0..100")
         if self.pitch_deg is not None and (self.speed_m_s == 0.0 or self.solve_pitch):
             raise InputError("pitch_deg is solved in hover and with solve_pitch; leave it unset")
-        if self.pitch_deg is not None and not np.isfinite(self.pitch_deg):
-            raise InputError("pitch_deg must be finite")
+        if self.pitch_deg is not None:
+            inclination_deg(self.pitch_deg, "pitch_deg")
         if self.lift_rotors not in ("powered", "stopped", "auto"):
             raise InputError("lift_rotors must be 'powered', 'stopped' or 'auto'")
         if self.lift_rotors == "stopped" and self.speed_m_s == 0.0:

@@ -28,6 +28,7 @@ import control
 import numpy as np
 
 from hqcert.errors import InputError
+from hqcert.validation import PADE_ORDER_RANGE, count
 
 MODAL_CONDITION_LIMIT = 1e8
 #: Attributes a model computes on demand and keeps (dropped when pickled).
@@ -239,8 +240,8 @@ class LinearModel:
             Rational model with named external inputs and outputs; the approximant states are
             appended after the model states and named ``pade:<delay name>:<i>``.
         """
-        if not 1 <= pade_order <= 10:
-            raise InputError(f"pade_order must be 1..10, got {pade_order}")
+        low, high = PADE_ORDER_RANGE
+        pade_order = count(pade_order, "pade_order", low=low, high=high)
         cache = self.__dict__.setdefault("_rational_cache", {})
         key = (pade_order, input_delays)
         if key not in cache:

@@ -35,6 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from scipy import stats
 
 from hqcert.model.files import read_yaml, validate
+from hqcert.validation import SAMPLE_COUNT_RANGE
 
 Sampler = Literal["sobol", "lhs", "random"]
 
@@ -181,7 +182,7 @@ class UncertaintySpec(_Frozen):
     """
 
     seed: Annotated[int, Field(ge=0)]
-    samples: Annotated[int, Field(ge=2, le=10_000_000)] = 1000
+    samples: Annotated[int, Field(ge=SAMPLE_COUNT_RANGE[0], le=SAMPLE_COUNT_RANGE[1])] = 1000
     sampler: Sampler = "sobol"
     batch_size: Annotated[int, Field(ge=1, le=1_000_000)] = 1000
     parameters: tuple[ParameterSpec, ...] = Field(min_length=1)
