@@ -180,7 +180,7 @@ ftms:
     status_note: >-
       Measurement procedure from a single secondary source (hq-criteria.md §3). Pulse width and
       amplitudes are test-design choices; extend the series until the attitude changes span the
-      chart extent (roll 10-60 deg).
+      chart extent (roll 10-50 deg).
 
   - id: ftm.yaw.quickness_pulses.hover
     title: Heading-quickness pulse series, hover
@@ -189,7 +189,7 @@ ftms:
     flight_condition: {regime: hover_low_speed, speed_m_s: 0.0}
     metrics: [quickness]
     mte_class: [tracking, all_other]
-    criteria: [ads33e.quickness.yaw.hover]
+    criteria: [ads33e.quickness.yaw.hover.tracking, ads33e.quickness.yaw.hover.other_mte]
     source: hq-criteria.md §3 (quickness from rapid attitude changes without control reversal)
     status: provisional
     status_note: >-

@@ -35,9 +35,14 @@ def test_assess_fast_plan_passes_and_writes_report(tmp_path, capsys):
         "roll-bandwidth-hover",
         "yaw-bandwidth-hover",
     ]
+    statuses = {"pitch": "illustrative", "roll": "illustrative", "yaw": "provisional"}
     for check in results["checks"]:
-        assert check["level"] == 1 and check["status"] == "illustrative"
-        assert check["caveat"] == "illustrative boundary, not a regulatory value"
+        assert check["level"] == 1 and check["status"] == statuses[check["axis"]]
+    caveats = {c["axis"]: c["caveat"] for c in results["checks"]}
+    assert caveats["pitch"] == "illustrative boundary, not a regulatory value"
+    assert caveats["yaw"] == (
+        "provisional boundary: single secondary source, verify against the standard"
+    )
     html = (out / "index.html").read_text()
     assert html.count("<svg") == 6  # a Bode plot and an HQ chart per check
     assert "illustrative boundary, not a regulatory value" in html

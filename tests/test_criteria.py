@@ -1,6 +1,7 @@
 """Tests of the ADS-33E criteria file and of Level / margin evaluation.
 
-Expected numbers are typed in by hand from the reference hq-criteria.md (§1–§7).
+Expected numbers of the placeholders and tables are typed in by hand; the digitised chart
+boundaries are checked vertex by vertex in ``test_criteria_digitised.py``.
 """
 
 from __future__ import annotations
@@ -24,7 +25,6 @@ from hqcert.resources import data_dir
 # §2 placeholder values: (omega_bw_rad_s, tau_p_s) of the Level 1/2 and Level 2/3 corners.
 PITCH = ((1.5, 0.20), (0.8, 0.30))
 ROLL = ((2.0, 0.20), (1.0, 0.30))
-YAW_TRACKING = ((3.5, 0.20), (2.0, 0.30))
 YAW_OTHER = ((2.0, 0.20), (1.0, 0.30))
 BANDWIDTH = {
     "ads33e.bandwidth.pitch.hover.tracking": PITCH,
@@ -35,16 +35,17 @@ BANDWIDTH = {
     "ads33e.bandwidth.roll.hover.other_mte": ROLL,
     "ads33e.bandwidth.roll.forward_flight.tracking": ROLL,
     "ads33e.bandwidth.roll.forward_flight.other_mte": ROLL,
-    "ads33e.bandwidth.yaw.hover.tracking": YAW_TRACKING,
-    "ads33e.bandwidth.yaw.forward_flight.tracking": YAW_TRACKING,
-    "ads33e.bandwidth.yaw.hover.other_mte": YAW_OTHER,
     "ads33e.bandwidth.yaw.forward_flight.other_mte": YAW_OTHER,
 }
-# §3: attitude change extent [deg]; Level 1/2 Q 1.0 -> 0.5 1/s, Level 2/3 half.
-QUICKNESS = {
-    "ads33e.quickness.pitch.hover": (5.0, 30.0),
-    "ads33e.quickness.roll.hover": (10.0, 60.0),
-    "ads33e.quickness.yaw.hover": (10.0, 60.0),
+# digitised charts (vertices in test_criteria_digitised.py)
+DIGITISED = {
+    "ads33e.bandwidth.yaw.hover.tracking",
+    "ads33e.bandwidth.yaw.hover.other_mte",
+    "ads33e.bandwidth.yaw.forward_flight.tracking",
+    "ads33e.quickness.pitch.hover",
+    "ads33e.quickness.roll.hover",
+    "ads33e.quickness.yaw.hover.tracking",
+    "ads33e.quickness.yaw.hover.other_mte",
 }
 # §4: agility -> (Level 1, Level 2/3) minimum achievable rate [deg/s].
 CONTROL_POWER = {
@@ -90,9 +91,9 @@ def bw(omega_bw_rad_s, tau_p_s):
 
 
 def test_every_entry_loads_with_source_and_status(library):
-    assert set(library.ids) == set(BANDWIDTH) | set(QUICKNESS) | set(CONTROL_POWER) | OTHER_IDS
+    assert set(library.ids) == set(BANDWIDTH) | DIGITISED | set(CONTROL_POWER) | OTHER_IDS
     for criterion in library.criteria:
-        assert criterion.source.startswith("hq-criteria.md §"), criterion.id
+        assert criterion.source.strip() and criterion.section, criterion.id
         assert criterion.status in {"sourced", "provisional", "illustrative"}
         assert criterion.status_note.strip()
         assert criterion.document in library.documents
@@ -121,27 +122,14 @@ def test_bandwidth_charts_are_the_reference_placeholders(library, criterion_id):
         assert boundary.status == "illustrative"
 
 
-@pytest.mark.parametrize(
-    ("phase", "flight_phase"), [("hover", "hover_low_speed"), ("forward_flight", "forward_flight")]
-)
-def test_yaw_tracking_notes_the_provisional_bandwidth_start(library, phase, flight_phase):
-    criterion = library.get(f"ads33e.bandwidth.yaw.{phase}.tracking")
-    assert "3.5 rad/s" in criterion.status_note
-    assert "provisional" in criterion.status_note
-    assert "provisional" in criterion.chart.level_1_2.note
-    assert (criterion.flight_phase, criterion.mte) == (flight_phase, "tracking")
-
-
-@pytest.mark.parametrize("criterion_id", sorted(QUICKNESS))
-def test_quickness_charts_are_the_reference_placeholders(library, criterion_id):
-    low, high = QUICKNESS[criterion_id]
-    criterion = library.get(criterion_id)
-    assert criterion.chart.better == "above"
-    assert criterion.status == "illustrative"
-    assert criterion.chart.level_1_2.points == ((low, 1.0), (high, 0.5))
-    assert criterion.chart.level_2_3.points == ((low, 0.5), (high, 0.25))
-    extent = criterion.applies_when[criterion.metric.x]
-    assert (extent.min, extent.max) == (low, high)
+def test_yaw_tracking_charts_note_the_textbook_minimum_bandwidth(library):
+    hover = library.get("ads33e.bandwidth.yaw.hover.tracking")
+    forward = library.get("ads33e.bandwidth.yaw.forward_flight.tracking")
+    assert "3.5 rad/s" in hover.chart.level_1_2.note
+    assert (hover.status, forward.status) == ("provisional", "illustrative")
+    assert forward.chart.level_1_2.points == hover.chart.level_1_2.points
+    assert "Padfield" in forward.source
+    assert (forward.flight_phase, forward.mte) == ("forward_flight", "tracking")
 
 
 @pytest.mark.parametrize("criterion_id", sorted(CONTROL_POWER))
@@ -155,27 +143,24 @@ def test_control_power_table_is_the_reference_table(library, criterion_id):
         row = criterion.table.rows[agility]
         assert row.level_1_2["achievable_rate_deg_s"].min == level_1
         assert row.level_2_3["achievable_rate_deg_s"].min == level_2
-        sourced = criterion_id.endswith(".yaw.hover") and agility == "moderate"
-        assert row.level_1_2["achievable_rate_deg_s"].status == (
-            "sourced" if sourced else "provisional"
-        )
+        assert row.level_1_2["achievable_rate_deg_s"].status == "provisional"
         assert row.level_2_3["achievable_rate_deg_s"].status == "provisional"
 
 
 @pytest.mark.parametrize(
-    ("criterion_id", "zeta_min"),
+    ("criterion_id", "zeta_min", "status"),
     [
-        ("ads33e.mid_term.pitch.hover", 0.35),
-        ("ads33e.mid_term.roll.hover", 0.35),
-        ("ads33e.mid_term.yaw.hover", 0.19),
+        ("ads33e.mid_term.pitch.hover", 0.35, "provisional"),
+        ("ads33e.mid_term.roll.hover", 0.35, "provisional"),
+        ("ads33e.mid_term.yaw.hover", 0.19, "illustrative"),
     ],
 )
-def test_mid_term_damping_is_level_1_only(library, criterion_id, zeta_min):
+def test_mid_term_damping_is_level_1_only(library, criterion_id, zeta_min, status):
     criterion = library.get(criterion_id)
     assert criterion.limits.level_1_2["zeta"].min == zeta_min
-    assert criterion.limits.level_1_2["zeta"].status == "provisional"
+    assert criterion.limits.level_1_2["zeta"].status == status
     assert criterion.limits.level_2_3 == {}
-    assert criterion.status == "provisional"
+    assert criterion.status == status
 
 
 def test_yaw_damping_applies_above_half_a_radian_per_second(library):
@@ -183,15 +168,15 @@ def test_yaw_damping_applies_above_half_a_radian_per_second(library):
     assert (extent.min, extent.max) == (0.5, None)
 
 
-def test_heave_limits_are_sourced(library):
+def test_heave_limits(library):
     criterion = library.get("ads33e.heave.hover")
     limits = criterion.limits
-    assert criterion.status == "sourced"
+    assert criterion.status == "provisional"
     assert limits.level_1_2["t_hdot_eq_s"].max == 5.0
     assert limits.level_1_2["tau_hdot_eq_s"].max == 0.20
     assert set(limits.level_2_3) == {"tau_hdot_eq_s"}
     assert limits.level_2_3["tau_hdot_eq_s"].max == 0.30
-    assert set(limits.statuses) == {"sourced"}
+    assert limits.statuses == ["sourced", "sourced", "provisional"]
 
 
 @pytest.mark.parametrize("direction", ["pitch_to_roll", "roll_to_pitch"])
@@ -200,7 +185,7 @@ def test_coupling_limits(library, direction):
     limits = criterion.limits
     assert limits.level_1_2["off_axis_attitude_ratio"].max == 0.25
     assert limits.level_2_3["off_axis_attitude_ratio"].max == 0.60
-    assert criterion.status == "provisional"
+    assert criterion.status == "illustrative"
     assert criterion.mte == "tracking"
 
 
@@ -271,14 +256,14 @@ def test_quickness_is_better_above(library):
             criterion, {"attitude_change_min_deg": delta_deg, "quickness_per_s": q_per_s}
         )
 
-    # Level 1/2 line at 17.5 deg is 0.75 1/s, Level 2/3 line 0.375 1/s.
-    assert result(17.5, 0.76).level == 1
-    assert result(17.5, 0.74).level == 2
-    assert result(17.5, 0.38).level == 2
+    # the Level 1/2 line has a vertex at (17.5 deg, 1.18 1/s), the Level 2/3 line (17.5, 0.38).
+    assert result(17.5, 1.19).level == 1
+    assert result(17.5, 1.17).level == 2
+    assert result(17.5, 0.39).level == 2
     assert result(17.5, 0.37).level == 3
-    on_boundary = result(17.5, 0.75)
+    on_boundary = result(17.5, 1.18)
     assert (on_boundary.level, on_boundary.margin_pct) == (1, pytest.approx(0.0, abs=1e-9))
-    assert result(17.5, 0.375).margin_pct == pytest.approx(-100.0)
+    assert result(17.5, 0.38).margin_pct == pytest.approx(-100.0)
     assert result(5.0, 3.0).margin_pct > 100  # far above, next to the chart's left end
     outside = result(4.0, 2.0)
     assert outside.level is None
@@ -393,7 +378,15 @@ def test_coinciding_boundaries_have_no_margin(library):
 # ---------------------------------------------------------------- status, strict, ratings
 
 
-def test_strict_refuses_non_sourced(library):
+@pytest.fixture(scope="module")
+def sourced(tmp_path_factory):
+    """The sourced heave criterion of the VALID file."""
+    path = tmp_path_factory.mktemp("sourced") / "criteria.yaml"
+    path.write_text(yaml.safe_dump(VALID, sort_keys=False), encoding="utf-8")
+    return load_criteria(path).get("test.heave")
+
+
+def test_strict_refuses_non_sourced(library, sourced):
     illustrative = library.get("ads33e.bandwidth.pitch.hover.other_mte")
     provisional = library.get("ads33e.mid_term.roll.hover")
     with pytest.raises(InputError) as info:
@@ -404,11 +397,11 @@ def test_strict_refuses_non_sourced(library):
     )
     with pytest.raises(InputError, match="rests on a provisional boundary; strict runs refuse"):
         check_admissible(provisional, strict=True)
-    check_admissible(library.get("ads33e.heave.hover"), strict=True)
+    check_admissible(sourced, strict=True)
     check_admissible(illustrative, strict=False)
 
 
-def test_caveats(library):
+def test_caveats(library, sourced):
     def caveat(criterion_id, values, **kwargs):
         return evaluate(library.get(criterion_id), values, **kwargs).caveat
 
@@ -418,7 +411,7 @@ def test_caveats(library):
     assert caveat("ads33e.mid_term.pitch.hover", {"zeta": 0.5}) == (
         "provisional boundary: single secondary source, verify against the standard"
     )
-    assert caveat("ads33e.heave.hover", {"t_hdot_eq_s": 3.0, "tau_hdot_eq_s": 0.1}) is None
+    assert evaluate(sourced, {"t_hdot_eq_s": 3.0, "tau_hdot_eq_s": 0.1}).caveat is None
 
 
 def test_result_carries_status_and_values(library):
@@ -426,7 +419,7 @@ def test_result_carries_status_and_values(library):
         library.get("ads33e.heave.hover"), {"t_hdot_eq_s": 3.0, "tau_hdot_eq_s": 0.1, "unused": 1.0}
     )
     assert result.criterion_id == "ads33e.heave.hover"
-    assert result.status == "sourced"
+    assert result.status == "provisional"
     assert result.values == {"t_hdot_eq_s": 3.0, "tau_hdot_eq_s": 0.1}
     assert result.reason is None
     with pytest.raises(dataclasses.FrozenInstanceError):
@@ -528,18 +521,23 @@ CHART = ("criteria", 0, "chart")
     [
         (
             _set((*CHART, "level_1_2", "points"), [[1.5, 0.0], [1.5, 0.2], [1.0, 0.2]]),
-            "criteria.0.chart.level_1_2.points",
-            "x must increase",
+            "criteria.0.chart",
+            "level_1_2: x must increase where the boundary runs level",
         ),
         (
             _set((*CHART, "level_2_3", "points"), [[0.8, 0.0], [0.8, 0.1], [6.0, 0.1]]),
-            "criteria.0.chart.level_2_3",
-            "Level 1 region must lie inside the Level 2 region",
+            "criteria.0.chart",
+            "level_1_2 vertex 1 (1.5, 0.2) lies outside the Level 2 region",
         ),
         (
             _set((*CHART, "level_2_3", "points"), [[2.0, 0.0], [2.0, 0.3], [6.0, 0.3]]),
-            "criteria.0.chart.level_2_3",
-            "right of level_1_2",
+            "criteria.0.chart",
+            "level_1_2 vertex 0 (1.5, 0) lies outside the Level 2 region",
+        ),
+        (
+            _set((*CHART, "level_1_2", "points"), [[1.5, 0.0], [1.5, 0.2], [1.6, 0.1]]),
+            "criteria.0.chart",
+            "level_1_2: y must not fall along a better: below boundary",
         ),
         (_set(("criteria", 0, "colour"), "red"), "criteria.0.colour", "unknown key"),
         (_set(("criteria", 0, "source"), _DELETE), "criteria.0.source", "required"),

@@ -47,7 +47,8 @@ def test_bundled_example_runs_from_another_folder(tmp_path):
         identified = by_id[f"{axis}-bandwidth-hover-identified"]["values"]
         assert identified["omega_bw_rad_s"] == pytest.approx(analytic["omega_bw_rad_s"], rel=0.05)
         assert identified["tau_p_s"] == pytest.approx(analytic["tau_p_s"], abs=0.01)
-    assert by_id["heave-hover"]["status"] == "sourced" and by_id["heave-hover"]["caveat"] is None
+    assert by_id["heave-hover"]["status"] == "provisional"  # the Level 2/3 limit
+    assert by_id["yaw-bandwidth-hover"]["status"] == "provisional"  # the digitised chart
     cards = {f["id"]: f for f in results["fidelity"]}
     assert cards["trim-6ms-without-interference"]["passed"] is False  # the paper's finding
     assert cards["trim-6ms-with-interference"]["passed"] is True

@@ -1,8 +1,10 @@
 # Example assessment of the reference vehicle: predicted handling qualities at hover and at
 # 6 m/s (nominal aircraft, calm air), analytic and identified bandwidths, quickness, control
-# power, mid-term damping, heave and coupling. Most ADS-33E boundaries encoded in
-# requirements/ads33e.yaml are provisional or illustrative placeholders: the report says so for
-# every check that uses one, and a strict run refuses them.
+# power, mid-term damping, heave and coupling. The heading bandwidth and heading quickness charts
+# are provisional digitisations of the standard's charts; the pitch and roll bandwidth charts are
+# illustrative placeholders and the pitch and roll quickness charts an illustrative student
+# digitisation (tracking panel): the report says so for every check that uses one, and a strict
+# run refuses them.
 schema_version: 1
 name: polimi-evtol-hover
 description: >-
@@ -33,8 +35,8 @@ checks:
      criterion: ads33e.bandwidth.roll.hover.other_mte}
   - {id: yaw-bandwidth-6ms, metric: bandwidth, condition: 6 m/s, axis: yaw,
      criterion: ads33e.bandwidth.yaw.hover.other_mte, band_rad_s: [0.1, 300.0]}
-  # moderate amplitude: attitude quickness (chart extents of hq-criteria.md §3); the
-  # boundaries are illustrative placeholders, so these checks are reported but do not gate
+  # moderate amplitude: attitude quickness; the pitch and roll boundaries are illustrative and the
+  # heading boundaries provisional, so these checks are reported but do not gate
   - {id: pitch-quickness-hover, metric: quickness, condition: hover, axis: pitch,
      criterion: ads33e.quickness.pitch.hover, gate: false,
      changes_deg: [5, 10, 15, 20]}
@@ -42,7 +44,7 @@ checks:
      criterion: ads33e.quickness.roll.hover, gate: false,
      changes_deg: [12, 18, 24, 30]}
   - {id: yaw-quickness-hover, metric: quickness, condition: hover, axis: yaw,
-     criterion: ads33e.quickness.yaw.hover, gate: false,
+     criterion: ads33e.quickness.yaw.hover.other_mte, gate: false,
      changes_deg: [10, 20, 30, 45]}
   # large amplitude: control power with rotor saturation (moderate agility)
   - {id: pitch-control-power-hover, metric: control_power, condition: hover, axis: pitch,

@@ -4,13 +4,14 @@ A criteria file (``requirements/ads33e.yaml``, ``requirements/mil-f-8785c.yaml``
 of three kinds:
 
 ``chart``
-    A point ``(x, y)`` against Level boundaries drawn as polylines ``y = f(x)`` (bandwidth:
+    A point ``(x, y)`` against Level boundaries drawn as polylines (bandwidth:
     ``x = omega_bw_rad_s``, ``y = tau_p_s``; quickness: ``x`` the attitude change in deg, ``y`` the
-    quickness in 1/s), ``f`` linear between vertices and held constant beyond the end vertices.
-    ``better: below`` (bandwidth): a boundary region is ``x >= x_0`` (the first vertex) and
-    ``y <= f(x)``; the first segment may be vertical, the minimum-``x`` edge.
-    ``better: above`` (quickness): a boundary region is ``y >= f(x)``; where the chart ends in ``x``
-    is set by the criterion's ``applies_when``.
+    quickness in 1/s) whose ends run on as rays (:mod:`hqcert.criteria.regions`).
+    ``better: below`` (bandwidth): the edge runs down from the first vertex, up along the
+    vertices (``y`` never falls) and right from the last; the region is below and to the right.
+    ``better: above`` (quickness): ``x`` increases, the edge is held level beyond both ends and
+    the region is above it; where the chart ends in ``x`` is set by the criterion's
+    ``applies_when``.
 ``threshold``
     Scalar limits (``min``, ``max`` or both, a range) per quantity; a Level needs every limit of
     its boundary.
@@ -36,6 +37,7 @@ into one library.
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -56,6 +58,7 @@ from pydantic import (
     model_validator,
 )
 
+from hqcert.criteria.regions import Region
 from hqcert.errors import InputError
 from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 from hqcert.model.files import read_yaml, validate
@@ -73,8 +76,6 @@ _BLOCKS: dict[str, str] = {"chart": "chart", "threshold": "limits", "table": "ta
 REQUIREMENTS_FILES = ("ads33e.yaml", "mil-f-8785c.yaml", "applicant-assumptions.yaml")
 
 _TOLERANCE = 1e-12
-# Length of the rays that close a chart region, in chart spans (far beyond any chart).
-_RAY_LENGTH = 1e6
 
 
 def _non_blank(text: str) -> str:
@@ -373,7 +374,7 @@ def _check_nested(
 
 
 class Boundary(_Frozen):
-    """A chart boundary: polyline vertices ``(x, y)`` with ``x`` increasing.
+    """A chart boundary: polyline vertices ``(x, y)``.
 
     Parameters
     ----------
@@ -382,47 +383,34 @@ class Boundary(_Frozen):
     note : str, optional
         Where the vertices come from, e.g. the figure they were digitised from.
     points : tuple of (float, float)
-        Vertices in chart units; ``x`` strictly increasing except that the first segment may be
-        vertical (on ``better: below`` charts).
+        Vertices in chart units. On ``better: above`` charts ``x`` increases strictly; on
+        ``better: below`` charts ``y`` never falls and ``x`` increases where ``y`` stays level
+        (a digitised near-vertical edge may wander in ``x``).
     """
 
     status: Status
     note: str | None = None
     points: tuple[tuple[FiniteFloat, FiniteFloat], ...] = Field(min_length=2)
 
-    @field_validator("points")
-    @classmethod
-    def _monotone(cls, points: tuple[tuple[float, float], ...]):
-        xs = [x for x, _ in points]
-        if xs[1] < xs[0]:
-            raise ValueError(f"x must increase along the boundary: {xs[0]:g} then {xs[1]:g}")
-        for i in range(1, len(xs) - 1):
-            if xs[i + 1] <= xs[i]:
-                raise ValueError(
-                    f"x must increase strictly along the boundary (only the first segment may "
-                    f"be vertical): vertex {i} x = {xs[i]:g}, vertex {i + 1} x = {xs[i + 1]:g}"
-                )
-        return points
 
-    @property
-    def vertical_start(self) -> bool:
-        """Whether the first segment is vertical."""
-        return self.points[0][0] == self.points[1][0]
-
-    @property
-    def curve(self) -> np.ndarray:
-        """Vertices of ``y = f(x)`` as an ``(n, 2)`` array (a vertical first segment dropped)."""
-        return np.asarray(self.points[1:] if self.vertical_start else self.points, dtype=float)
-
-    @property
-    def x_start(self) -> float:
-        """Smallest ``x`` of the region."""
-        return self.points[0][0]
-
-    def y_at(self, x: float) -> float:
-        """``f(x)``: linear between vertices, constant beyond the end vertices."""
-        curve = self.curve
-        return float(np.interp(x, curve[:, 0], curve[:, 1]))
+def _check_monotone(points: tuple[tuple[float, float], ...], better: str) -> None:
+    """Refuse vertices that do not run the way a ``better`` chart's boundary must."""
+    for i, ((x_0, y_0), (x_1, y_1)) in enumerate(itertools.pairwise(points)):
+        if better == "above" and x_1 <= x_0:
+            raise ValueError(
+                f"x must increase strictly along the boundary: vertex {i} x = {x_0:g}, "
+                f"vertex {i + 1} x = {x_1:g}"
+            )
+        if better == "below" and y_1 < y_0:
+            raise ValueError(
+                f"y must not fall along a better: below boundary: vertex {i} y = {y_0:g}, "
+                f"vertex {i + 1} y = {y_1:g}"
+            )
+        if better == "below" and y_1 == y_0 and x_1 <= x_0:
+            raise ValueError(
+                f"x must increase where the boundary runs level: vertex {i} x = {x_0:g}, "
+                f"vertex {i + 1} x = {x_1:g}"
+            )
 
 
 class Chart(_Frozen):
@@ -431,8 +419,9 @@ class Chart(_Frozen):
     Parameters
     ----------
     better : {"below", "above"}
-        ``"below"`` (phase delay): a region is ``x >= x_start`` and ``y <= f(x)``; ``"above"``
-        (quickness): a region is ``y >= f(x)``.
+        ``"below"`` (phase delay): a boundary's edge runs down from its first vertex and to the
+        right from its last, and the region is below and to the right of it; ``"above"``
+        (quickness): the edge runs left and right, held level, and the region is above it.
     x_range, y_range : (float, float)
         Chart extents in chart units; their spans scale the distances of the design margin.
     level_1_2 : Boundary
@@ -454,24 +443,18 @@ class Chart(_Frozen):
             raise ValueError(f"range must increase, got {list(extent)}")
         return extent
 
-    @field_validator("level_1_2", "level_2_3")
-    @classmethod
-    def _boundary_fits_chart(cls, boundary: Boundary | None, info: ValidationInfo):
-        better = info.data.get("better")
-        if boundary is None or better is None:
-            return boundary
-        if boundary.vertical_start:
-            (_, y_0), (_, y_1) = boundary.points[:2]
-            if better == "above":
-                raise ValueError("a vertical first segment needs better: below")
-            if y_1 < y_0:
-                raise ValueError(
-                    f"the vertical first segment must run upwards: y = {y_0:g} then {y_1:g}"
-                )
-        level_1 = info.data.get("level_1_2")
-        if info.field_name == "level_2_3" and level_1 is not None:
-            _check_inside(level_1, boundary, better)
-        return boundary
+    @model_validator(mode="after")
+    def _boundaries_fit(self) -> Chart:
+        for name in ("level_1_2", "level_2_3"):
+            boundary = getattr(self, name)
+            if boundary is not None:
+                try:
+                    _check_monotone(boundary.points, self.better)
+                except ValueError as exc:
+                    raise ValueError(f"{name}: {exc}") from None
+        if self.level_2_3 is not None:
+            _check_inside(self.region(self.level_1_2), self.region(self.level_2_3))
+        return self
 
     @property
     def spans(self) -> np.ndarray:
@@ -483,63 +466,54 @@ class Chart(_Frozen):
         """Statuses of every boundary."""
         return [b.status for b in (self.level_1_2, self.level_2_3) if b is not None]
 
-    def inside(self, boundary: Boundary, x: float, y: float) -> bool:
-        """Whether ``(x, y)`` lies in the region of ``boundary`` (its edge included)."""
-        if self.better == "above":
-            return y >= boundary.y_at(x)
-        return x >= boundary.x_start and y <= boundary.y_at(x)
+    def region(self, boundary: Boundary) -> Region:
+        """The region of ``boundary``, distances in chart spans."""
+        below = self.better == "below"
+        return Region(
+            np.asarray(boundary.points, dtype=float),
+            start_direction=(0.0, -1.0) if below else (-1.0, 0.0),
+            end_direction=(1.0, 0.0),
+            side="right" if below else "left",
+            scale=tuple(self.spans),
+        )
 
-    def signed_distance(self, boundary: Boundary, x: float, y: float) -> tuple[bool, float]:
-        """Whether ``(x, y)`` is inside the region and its signed distance to the region's edge.
-
-        Returns
-        -------
-        inside : bool
-            Region membership.
-        distance : float
-            Euclidean distance in chart spans, positive inside.
-        """
-        spans = self.spans
-        curve = boundary.curve / spans
-        point = np.array([x, y]) / spans
-        # The region's edge: the polyline and two rays, horizontal to the right; to the left
-        # vertical down at x_start (better: below) or horizontal (better: above).
-        left_ray = np.array([0.0, -_RAY_LENGTH] if self.better == "below" else [-_RAY_LENGTH, 0.0])
-        right_ray = np.array([_RAY_LENGTH, 0.0])
-        starts = np.vstack([curve[:1], curve[:-1], curve[-1:]])
-        ends = np.vstack([curve[:1] + left_ray, curve[1:], curve[-1:] + right_ray])
-        steps = ends - starts
-        t = np.clip(np.sum((point - starts) * steps, axis=1) / np.sum(steps**2, axis=1), 0, 1)
-        distance = float(np.min(np.linalg.norm(starts + t[:, None] * steps - point, axis=1)))
-        inside = self.inside(boundary, x, y)
-        return inside, distance if inside else -distance
+    def inside(self, boundary: Boundary, x, y) -> np.ndarray:
+        """Whether each point ``(x, y)`` lies in the region of ``boundary`` (edge included)."""
+        return self.region(boundary).contains(x, y)
 
     def distances(self, x: float, y: float) -> Distances:
-        """Membership and signed distances of ``(x, y)`` for both boundaries."""
-        inside_1, s_1 = self.signed_distance(self.level_1_2, x, y)
+        """Membership and signed distances (in chart spans) of ``(x, y)`` for both boundaries."""
+        inside_1, s_1 = self.region(self.level_1_2).signed_distance(x, y)
         if self.level_2_3 is None:
-            return Distances(inside_1, s_1)
-        return Distances(inside_1, s_1, *self.signed_distance(self.level_2_3, x, y))
+            return Distances(bool(inside_1), float(s_1))
+        inside_2, s_2 = self.region(self.level_2_3).signed_distance(x, y)
+        return Distances(bool(inside_1), float(s_1), bool(inside_2), float(s_2))
 
 
-def _check_inside(level_1: Boundary, level_2: Boundary, better: str) -> None:
-    """Refuse a Level 2/3 boundary whose region does not contain the Level 1 region."""
-    x_from = -np.inf
-    if better == "below":
-        if level_1.x_start < level_2.x_start:
+# Digitised Level 1/2 and Level 2/3 lines drawn on one chart may cross by the digitising error
+# where both leave the chart (chart spans; about 0.004 s of 0.4 s of phase delay).
+_NESTING_TOLERANCE = 0.01
+
+
+def _check_inside(level_1: Region, level_2: Region) -> None:
+    """Refuse a Level 2/3 boundary whose region does not contain the Level 1 region.
+
+    Every vertex of the Level 1/2 boundary must lie in the Level 2 region, and no vertex of the
+    Level 2/3 boundary inside the Level 1 region, each within :data:`_NESTING_TOLERANCE`.
+    """
+    inside = "the Level 1 region must lie inside the Level 2 region"
+    for name, region, other, want in (
+        ("level_1_2", level_2, level_1, True),
+        ("level_2_3", level_1, level_2, False),
+    ):
+        x, y = np.asarray(other.points, dtype=float).T
+        found, distance = region.signed_distance(x, y)
+        bad = (found != want) & (np.abs(distance) > _NESTING_TOLERANCE)
+        if bad.any():
+            i = int(np.argmax(bad))
+            where = "outside the Level 2" if want else "inside the Level 1"
             raise ValueError(
-                f"level_2_3 starts at x = {level_2.x_start:g}, right of level_1_2 (x = "
-                f"{level_1.x_start:g}); the Level 1 region must lie inside the Level 2 region"
-            )
-        x_from = level_1.x_start
-    breaks = {*level_1.curve[:, 0], *level_2.curve[:, 0]}
-    for x in sorted(b for b in breaks if b >= x_from):
-        y_1, y_2 = level_1.y_at(x), level_2.y_at(x)
-        outside = y_1 > y_2 + _TOLERANCE if better == "below" else y_1 < y_2 - _TOLERANCE
-        if outside:
-            raise ValueError(
-                f"level_2_3 lies inside the Level 1 region at x = {x:g} (level_1_2 y = {y_1:g}, "
-                f"level_2_3 y = {y_2:g}); the Level 1 region must lie inside the Level 2 region"
+                f"{name} vertex {i} ({x[i]:g}, {y[i]:g}) lies {where} region; {inside}"
             )
 
 
@@ -997,9 +971,7 @@ def levels(
             def inside(boundary: Boundary | None):
                 if boundary is None:
                     return None
-                curve = boundary.curve
-                f = np.interp(x, curve[:, 0], curve[:, 1])
-                return y >= f if chart.better == "above" else (x >= boundary.x_start) & (y <= f)
+                return chart.inside(boundary, x, y) & np.isfinite(x) & np.isfinite(y)
 
             in_1, in_12, in_3 = inside(chart.level_1_2), inside(chart.level_2_3), None
         else:
