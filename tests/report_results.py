@@ -21,7 +21,13 @@ import control
 import numpy as np
 import pandas as pd
 
-from hqcert.assess.results import AssessmentResults, CheckResult, ConditionModes
+from hqcert.assess.results import (
+    AssessmentResults,
+    CheckResult,
+    ConditionModes,
+    chart_data,
+    limits_data,
+)
 from hqcert.criteria.library import evaluate, levels, load_criteria
 from hqcert.fidelity.cards import FidelityCheck, FidelityResult
 from hqcert.metrics.bandwidth import bandwidth
@@ -35,23 +41,6 @@ EVIL = "<script>alert('x')</script> & co"
 @functools.cache
 def _library():
     return load_criteria()
-
-
-def _chart(criterion) -> dict | None:
-    chart = criterion.chart
-    if chart is None:
-        return None
-    boundaries = {"Level 1/2": [list(p) for p in chart.level_1_2.points]}
-    if chart.level_2_3 is not None:
-        boundaries["Level 2/3"] = [list(p) for p in chart.level_2_3.points]
-    return {
-        "x": criterion.metric.x,
-        "y": criterion.metric.y,
-        "better": chart.better,
-        "x_range": list(chart.x_range),
-        "y_range": list(chart.y_range),
-        "boundaries": boundaries,
-    }
 
 
 def _check(
@@ -74,7 +63,7 @@ def _check(
         reason = reason or level.reason
     elif not passed:
         reason = f"Level {level.level} where Level {required_level} is required"
-    chart = _chart(criterion)
+    chart = chart_data(criterion)
     points = [list(values.values())] if chart and None not in values.values() else []
     return CheckResult(
         id=check_id,
@@ -93,6 +82,7 @@ def _check(
         reason=reason,
         passed=passed,
         chart=chart,
+        limits=limits_data(criterion),
         points=points,
         detail={"note": "hand-built"},
         analytic=analytic,

@@ -109,3 +109,22 @@ def test_failure_message_carries_the_monte_carlo_probability():
         "P(Level ≤ 1) = 0.875 (95 % interval 0.529–0.978, 8 samples); does not meet the required "
         "confidence" in message
     )
+
+
+def test_limits_come_from_the_results_not_from_the_bundled_criteria_files():
+    results = hand_built_results()
+    checks = tuple(
+        dataclasses.replace(
+            c,
+            criterion_id="own-criteria.short_period",
+            limits={"Level 1/2": {"zeta": {"min": 0.5, "max": 2.0}}},
+        )
+        if c.id == "short-period-cruise"
+        else c
+        for c in results.checks
+    )
+    own = dataclasses.replace(results, checks=checks)
+    damping = _cases(_parse(junit_xml(own)))["short-period-cruise"].find("failure").get("message")
+    # the bundled MIL-F-8785C minimum is 0.35; this criterion (not in any bundled file) says 0.5
+    assert "zeta = 0.3 below the Level 1 minimum 0.5 (short by 0.2)" in damping
+    assert "criterion own-criteria.short_period" in damping

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hqcert.criteria.library import Criterion, row_limits
 from hqcert.metrics.bandwidth import BandwidthResult
 from hqcert.metrics.modes import Mode
 
@@ -34,6 +35,10 @@ class CheckResult:
         Level decided and at least as good as ``required_level``.
     chart : dict or None
         The criterion chart (axes, extents, boundary vertices), None for threshold criteria.
+    limits : dict or None
+        The limits of a threshold or table criterion (the table row used), by boundary
+        (``"Level 1/2"``, ``"Level 2/3"``, ``"Level 3"``) and quantity: ``{"min": .., "max": ..}``
+        (the sides given); None for chart criteria.
     points : list of [x, y]
         Chart points of the check.
     detail : dict
@@ -70,6 +75,7 @@ class CheckResult:
     detail: dict
     probability: dict | None = None
     failure: str | None = None
+    limits: dict | None = None
     samples: dict | None = field(default=None, repr=False)
     analytic: BandwidthResult | None = field(default=None, repr=False)
     identified: object | None = field(default=None, repr=False)
@@ -104,11 +110,47 @@ class CheckResult:
             "passed": self.passed,
             "reason": self.reason,
             "chart": self.chart,
+            "limits": self.limits,
             "points": self.points,
             "failure": self.failure,
             "probability": self.probability,
             "metric_detail": self.detail,
         }
+
+
+def chart_data(criterion: Criterion) -> dict | None:
+    """The chart's axes and boundary vertices (for figures and JSON), None for thresholds."""
+    chart = criterion.chart
+    if chart is None:
+        return None
+    boundaries = {"Level 1/2": [list(p) for p in chart.level_1_2.points]}
+    if chart.level_2_3 is not None:
+        boundaries["Level 2/3"] = [list(p) for p in chart.level_2_3.points]
+    return {
+        "x": criterion.metric.x,
+        "y": criterion.metric.y,
+        "better": chart.better,
+        "x_range": list(chart.x_range),
+        "y_range": list(chart.y_range),
+        "boundaries": boundaries,
+    }
+
+
+def limits_data(criterion: Criterion, row: str | None = None) -> dict | None:
+    """The limits of a threshold or table criterion (for figures and JSON), None for charts."""
+    limits = row_limits(criterion, row)
+    if limits is None:
+        return None
+    blocks = (
+        ("Level 1/2", limits.level_1_2),
+        ("Level 2/3", limits.level_2_3),
+        ("Level 3", limits.level_3),
+    )
+    return {
+        label: {quantity: limit.bounds for quantity, limit in block.items()}
+        for label, block in blocks
+        if block
+    }
 
 
 @dataclass(frozen=True)

@@ -21,7 +21,13 @@ from hqcert import __version__
 from hqcert.assess.disturbances import transient_values, turbulence_response
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
-from hqcert.assess.results import AssessmentResults, CheckResult, ConditionModes
+from hqcert.assess.results import (
+    AssessmentResults,
+    CheckResult,
+    ConditionModes,
+    chart_data,
+    limits_data,
+)
 from hqcert.assess.uncertainty import RunOptions, apply_overrides, run_uncertainty, with_probability
 from hqcert.criteria.library import (
     CriteriaLibrary,
@@ -457,30 +463,13 @@ def _verdict(
         caveat=level.caveat,
         reason=reason,
         passed=passed,
-        chart=_chart_data(criterion),
+        chart=chart_data(criterion),
+        limits=limits_data(criterion, level.row),
         points=points,
         detail=detail,
         analytic=analytic,
         identified=None if identified is None else identified.identified,
     )
-
-
-def _chart_data(criterion: Criterion) -> dict | None:
-    """The chart's axes and boundary vertices (for figures and JSON), None for thresholds."""
-    chart = criterion.chart
-    if chart is None:
-        return None
-    boundaries = {"Level 1/2": [list(p) for p in chart.level_1_2.points]}
-    if chart.level_2_3 is not None:
-        boundaries["Level 2/3"] = [list(p) for p in chart.level_2_3.points]
-    return {
-        "x": criterion.metric.x,
-        "y": criterion.metric.y,
-        "better": chart.better,
-        "x_range": list(chart.x_range),
-        "y_range": list(chart.y_range),
-        "boundaries": boundaries,
-    }
 
 
 def tolerances_file() -> Path:

@@ -868,7 +868,7 @@ def evaluate(
     InputError
         When an input is missing or the row is missing, unknown or not applicable.
     """
-    limits = _row_limits(criterion, row)
+    limits = row_limits(criterion, row)
     missing = [q for q in criterion.inputs if q not in values]
     if missing:
         raise InputError(f"criterion {criterion.id} needs values for {missing}")
@@ -904,8 +904,14 @@ def evaluate(
     return result(where.level, where.margin_pct, reason)
 
 
-def _row_limits(criterion: Criterion, row: str | None) -> Limits | None:
-    """The limits of a table row (``criterion.limits`` for other kinds)."""
+def row_limits(criterion: Criterion, row: str | None = None) -> Limits | None:
+    """The limits of a table row (``criterion.limits`` for other kinds; None for a chart).
+
+    Raises
+    ------
+    InputError
+        For a row of a criterion that is not a table, or a missing or unknown table row.
+    """
     table = criterion.table
     if table is None:
         if row is not None:
@@ -948,7 +954,7 @@ def levels(
         point is worse than the lowest encoded boundary or outside the Level 3 limits;
         :data:`LEVEL_UNDEFINED` (0) for an undefined input or a point outside ``applies_when``.
     """
-    limits = _row_limits(criterion, row)
+    limits = row_limits(criterion, row)
     missing = [q for q in criterion.inputs if q not in values]
     if missing:
         raise InputError(f"criterion {criterion.id} needs values for {missing}")

@@ -18,12 +18,10 @@ verdict. The document is deterministic: no time attributes, and a ``timestamp`` 
 
 from __future__ import annotations
 
-import functools
 import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from hqcert.errors import InputError
 from hqcert.validation import source_date
 
 _UNIT_SUFFIXES = (
@@ -96,37 +94,23 @@ def _chart_shortfall(chart: dict, point: list, required_level: int) -> str | Non
     return "; ".join(parts) or None
 
 
-@functools.lru_cache(maxsize=1)
-def _bundled_criteria():
-    from hqcert.criteria.library import load_criteria
-
-    return load_criteria()
-
-
-def _limits_shortfall(criterion_id: str, values: dict, required_level: int) -> str | None:
-    """How far threshold values lie outside the limits of the required Level (bundled criteria)."""
-    try:
-        criterion = _bundled_criteria().get(criterion_id)
-    except InputError:
-        return None
-    limits = criterion.limits
-    if limits is None:
-        return None
-    boundary = {1: limits.level_1_2, 2: limits.level_2_3, 3: limits.level_3}.get(required_level)
+def _limits_shortfall(limits: dict, values: dict, required_level: int) -> str | None:
+    """How far threshold values lie outside the limits of the required Level (``check.limits``)."""
     parts = []
-    for quantity, limit in (boundary or {}).items():
+    for quantity, limit in limits.get(_boundary_label(required_level), {}).items():
         value, unit = values.get(quantity), unit_of(quantity)
         if value is None:
             continue
-        if limit.min is not None and value < limit.min:
+        low, high = limit.get("min"), limit.get("max")
+        if low is not None and value < low:
             parts.append(
                 f"{quantity} = {_num(value, unit)} below the Level {required_level} minimum "
-                f"{_num(limit.min, unit)} (short by {_num(limit.min - value, unit)})"
+                f"{_num(low, unit)} (short by {_num(low - value, unit)})"
             )
-        if limit.max is not None and value > limit.max:
+        if high is not None and value > high:
             parts.append(
                 f"{quantity} = {_num(value, unit)} above the Level {required_level} maximum "
-                f"{_num(limit.max, unit)} (over by {_num(value - limit.max, unit)})"
+                f"{_num(high, unit)} (over by {_num(value - high, unit)})"
             )
     return "; ".join(parts) or None
 
@@ -148,8 +132,8 @@ def check_failure_message(check) -> tuple[str, str]:
     if check.chart is not None and check.points and check.level is not None:
         worst = _worst_point(check)
         shortfall = _chart_shortfall(check.chart, worst, check.required_level)
-    elif check.chart is None and check.values:
-        shortfall = _limits_shortfall(check.criterion_id, check.values, check.required_level)
+    elif check.limits is not None and check.values:
+        shortfall = _limits_shortfall(check.limits, check.values, check.required_level)
     if shortfall:
         parts.append(shortfall)
     if check.margin_pct is not None:

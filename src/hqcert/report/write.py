@@ -9,7 +9,6 @@ half-written file (see :func:`write_outputs`).
 
 from __future__ import annotations
 
-import functools
 import json
 import os
 import tempfile
@@ -20,8 +19,6 @@ import numpy as np
 from markupsafe import Markup
 
 from hqcert.assess.results import AssessmentResults, CheckResult
-from hqcert.criteria.library import load_criteria
-from hqcert.errors import InputError
 from hqcert.report.figures import (
     bode_svg,
     chart_svg,
@@ -81,30 +78,14 @@ def _unit(quantity: str) -> str:
     return next((unit for suffix, unit in _UNITS if quantity.endswith(suffix)), "-")
 
 
-def _threshold_boundaries(criterion_id: str, quantity: str) -> dict[str, float] | None:
-    """Boundary label → value of a threshold criterion's limits on ``quantity`` (or None)."""
-    try:
-        criterion = _criteria().get(criterion_id)
-    except InputError:  # a criterion outside the bundled library: no lines to draw
-        return None
-    if criterion.kind != "threshold":
-        return None
-    limits = criterion.limits
-    out = {}
-    for label, block in (
-        ("Level 1/2", limits.level_1_2),
-        ("Level 2/3", limits.level_2_3),
-        ("Level 3", limits.level_3),
-    ):
-        if quantity in block:
-            for side, bound in block[quantity].bounds.items():
-                out[f"{label} {side}"] = bound
+def _threshold_boundaries(limits: dict | None, quantity: str) -> dict[str, float] | None:
+    """Boundary label → value of the limits on ``quantity`` of a check's criterion (or None)."""
+    out = {
+        f"{label} {side}": bound
+        for label, block in (limits or {}).items()
+        for side, bound in block.get(quantity, {}).items()
+    }
     return out or None
-
-
-@functools.cache
-def _criteria():
-    return load_criteria()
 
 
 def _check_figures(check: CheckResult) -> dict:
@@ -149,7 +130,7 @@ def _check_figures(check: CheckResult) -> dict:
                     quantity,
                     np.asarray(values, dtype=float),
                     _unit(quantity),
-                    _threshold_boundaries(check.criterion_id, quantity),
+                    _threshold_boundaries(check.limits, quantity),
                     f"{check.id}: {quantity}",
                     nominal=nominal,
                 )
