@@ -202,9 +202,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     bw.add_argument("--phase-delay-method", choices=["two_point", "fit"], default="two_point")
     bw.add_argument("--json", action="store_true")
-    from hqcert.cli import derivatives
+    from hqcert.cli import derivatives, identify
 
     derivatives.add_parser(sub)
+    identify.add_parser(sub)
     return parser
 
 
@@ -227,6 +228,10 @@ def main(argv: list[str] | None = None) -> int:
             from hqcert.cli import derivatives
 
             return derivatives.run(args)
+        if args.command == "identify":
+            from hqcert.cli import identify
+
+            return identify.run(args)
         return _COMMANDS[args.command](args)
     except BrokenPipeError:  # output piped into a reader that stopped early
         sys.stderr.close()

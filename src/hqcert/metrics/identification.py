@@ -57,6 +57,7 @@ from numpy.lib.stride_tricks import sliding_window_view
 from scipy import signal
 
 from hqcert.errors import InputError
+from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.validation import positive_float
 
 RANDOM_ERROR_FACTOR = 0.74
@@ -370,6 +371,51 @@ def check_band(identified: IdentifiedResponse, omega_list) -> list[str]:
                 f"{band[1]:.6g}] rad/s (coherence >= {threshold:g})"
             )
     return reasons
+
+
+def bandwidth_of_identified(
+    identified: IdentifiedResponse,
+    *,
+    response_type: str = "rate",
+    integrate: bool = False,
+    phase_delay_method: str = "two_point",
+) -> tuple[BandwidthResult | None, tuple[str, ...]]:
+    """ADS-33E bandwidth of an identified attitude response over its coherent band, with flags.
+
+    The bandwidth is searched over the coherent band only; the flags say where the data do not
+    support it: no coherent band (no bandwidth), ω180 not reached inside the band, or ω180 or
+    2ω180 outside it (:func:`check_band`).
+
+    Parameters
+    ----------
+    identified : IdentifiedResponse
+        Attitude response (or rate response with ``integrate``).
+    response_type : {"rate", "acah"}
+        Bandwidth rule of :func:`hqcert.metrics.bandwidth.bandwidth`.
+    integrate : bool
+        The response is a rate: integrate it (×1/s) to the attitude.
+    phase_delay_method : {"two_point", "fit"}
+        τp method of :func:`hqcert.metrics.bandwidth.bandwidth`.
+
+    Returns
+    -------
+    tuple
+        ``(BandwidthResult or None, flags)``; None when there is no coherent band.
+    """
+    if identified.coherent_band_rad_s is None:
+        return None, ("no coherent band",)
+    metric = bandwidth(
+        identified.as_callable(),
+        response_type=response_type,
+        integrate=integrate,
+        band_rad_s=identified.coherent_band_rad_s,
+        phase_delay_method=phase_delay_method,
+    )
+    marks = [] if metric.omega_180_rad_s is None else [metric.omega_180_rad_s]
+    flags = check_band(identified, [*marks, *(2.0 * w for w in marks)])
+    if metric.omega_180_rad_s is None:
+        flags.append("omega_180 not reached inside the coherent band")
+    return metric, tuple(flags)
 
 
 def _spectra(us, ys, length: int, step: int, dt: float, omega: np.ndarray, detrend: str):

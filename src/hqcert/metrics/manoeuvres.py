@@ -17,8 +17,12 @@ from hqcert.dynamics.trim import TrimResult
 from hqcert.dynamics.vehicle import climb_rate_m_s
 from hqcert.errors import InputError
 from hqcert.ftm.signals import design_sweep, pulse, step
-from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
-from hqcert.metrics.identification import IdentifiedResponse, check_band, identify
+from hqcert.metrics.bandwidth import BandwidthResult
+from hqcert.metrics.identification import (
+    IdentifiedResponse,
+    bandwidth_of_identified,
+    identify,
+)
 from hqcert.metrics.time_domain import (
     Coupling,
     HeaveFit,
@@ -390,19 +394,6 @@ def identified_bandwidth(
             window_lengths_s=window_lengths_s(analysis[0], sweep_s),
         )
         d = designs[axis]
-        flags: list[str] = []
-        metric = None
-        if ident.coherent_band_rad_s is None:
-            flags.append("no coherent band")
-        else:
-            lo, hi = ident.coherent_band_rad_s
-            metric = bandwidth(
-                ident.as_callable(), response_type=law_kind[axis], band_rad_s=(lo, hi)
-            )
-            marks = [w for w in (metric.omega_180_rad_s,) if w is not None]
-            marks += [2 * w for w in marks]
-            flags += check_band(ident, marks)
-            if metric.omega_180_rad_s is None:
-                flags.append("omega_180 not reached inside the coherent band")
-        out[axis] = IdentifiedBandwidth(axis, ident, metric, tuple(flags), asdict(d))
+        metric, flags = bandwidth_of_identified(ident, response_type=law_kind[axis])
+        out[axis] = IdentifiedBandwidth(axis, ident, metric, flags, asdict(d))
     return out

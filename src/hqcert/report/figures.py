@@ -76,29 +76,34 @@ def bode_svg(result: BandwidthResult, title: str, identified=None) -> str:
         for level, style in ((-135.0, "--"), (-180.0, ":")):
             ax_phase.axhline(level, color="0.3", ls=style, lw=0.8)
             ax_phase.annotate(f"{level:.0f}°", (w[0], level), fontsize=7, va="bottom")
-        marks = (
-            ("ω_BW,phase", result.omega_bw_phase_rad_s, "C1"),
-            ("ω_BW,gain", result.omega_bw_gain_rad_s, "C2"),
-            ("ω180", result.omega_180_rad_s, "C3"),
-        )
-        for label, omega, color in marks:
-            if omega is None:
-                continue
-            for ax in (ax_gain, ax_phase):
-                ax.axvline(omega, color=color, lw=0.8)
-            ax_phase.annotate(
-                f"{label} {omega:.2f}",
-                (omega, ax_phase.get_ylim()[0]),
-                rotation=90,
-                fontsize=7,
-                color=color,
-                va="bottom",
-                ha="right",
-            )
+        mark_bandwidth(ax_gain, ax_phase, result)
         ax_gain.set_ylabel("gain [dB]")
         ax_phase.set_ylabel("phase [deg]")
         ax_gain.set_title(title)
         return _svg(fig)
+
+
+def mark_bandwidth(ax_gain, ax_phase, result: BandwidthResult) -> None:
+    """Vertical lines at ω_BW,phase, ω_BW,gain and ω180 (those defined), labelled on the phase."""
+    marks = (
+        ("ω_BW,phase", result.omega_bw_phase_rad_s, "C1"),
+        ("ω_BW,gain", result.omega_bw_gain_rad_s, "C2"),
+        ("ω180", result.omega_180_rad_s, "C3"),
+    )
+    for label, omega, color in marks:
+        if omega is None:
+            continue
+        for ax in (ax_gain, ax_phase):
+            ax.axvline(omega, color=color, lw=0.8)
+        ax_phase.annotate(
+            f"{label} {omega:.2f}",
+            (omega, ax_phase.get_ylim()[0]),
+            rotation=90,
+            fontsize=7,
+            color=color,
+            va="bottom",
+            ha="right",
+        )
 
 
 def chart_svg(

@@ -1,0 +1,111 @@
+"""Writers of small flight logs for the tests, to the formats' published specifications.
+
+* PX4 ULog (*ULog File Format*, PX4 user guide): a 16-byte header (magic ``ULog`` 0x01 0x12
+  0x35, version 1, uint64 start timestamp [µs]), a flag-bits message ``B`` (8 compat and 8
+  incompat flag bytes, three uint64 appended offsets), a format message ``F`` per topic
+  (``name:type field;type field;...``), an info message ``I`` (``char[N] sys_name``), then per
+  topic an add-logged message ``A`` (uint8 multi_id, uint16 msg_id, name) and its data messages
+  ``D`` (uint16 msg_id, the packed fields, ``uint64_t timestamp`` first). Every message starts
+  with uint16 msg_size (without the 3-byte header) and uint8 msg_type; little endian.
+* ArduPilot DataFlash (``.bin``, *ArduPilot onboard logs*): messages of a 3-byte header 0xA3
+  0x95 and the message type, the FMT message (type 128, length 89) first defining each type
+  (uint8 type, uint8 length incl. header, char[4] name, char[16] format, char[64] columns),
+  then the records packed little endian by their format characters.
+"""
+
+from __future__ import annotations
+
+import struct
+from pathlib import Path
+
+import numpy as np
+
+_ULOG_TYPES = {"uint64_t": "Q", "float": "f", "double": "d", "int32_t": "i", "uint8_t": "B"}
+
+
+def _ulog_message(kind: str, payload: bytes) -> bytes:
+    return struct.pack("<HB", len(payload), ord(kind)) + payload
+
+
+def write_ulog(path: Path, topics: dict, *, start_us: int = 0, interleave: bool = True) -> Path:
+    """Write a ULog file.
+
+    Parameters
+    ----------
+    path : Path
+    topics : dict
+        ``name -> (fields, rows)``: ``fields`` a list of ``(c_type, name)`` after the implicit
+        ``uint64_t timestamp``; ``rows`` a dict of equal-length arrays with ``timestamp`` [µs]
+        and every field.
+    interleave : bool
+        Write the data messages of all topics in time order (as a logger does).
+    """
+    out = bytearray(b"ULog\x01\x12\x35" + bytes([1]) + struct.pack("<Q", start_us))
+    out += _ulog_message("B", bytes(16) + bytes(24))
+    for name, (fields, _) in topics.items():
+        text = ";".join(f"{t} {f}" for t, f in [("uint64_t", "timestamp"), *fields]) + ";"
+        out += _ulog_message("F", f"{name}:{text}".encode())
+    key = b"char[6] sys_name"
+    out += _ulog_message("I", bytes([len(key)]) + key + b"hqcert")
+    records = []
+    for msg_id, (name, (fields, rows)) in enumerate(topics.items()):
+        out += _ulog_message("A", struct.pack("<BH", 0, msg_id) + name.encode())
+        layout = "<HQ" + "".join(_ULOG_TYPES[t] for t, _ in fields)
+        for k, stamp in enumerate(rows["timestamp"]):
+            values = [rows[f][k] for _, f in fields]
+            records.append((int(stamp), msg_id, struct.pack(layout, msg_id, int(stamp), *values)))
+    if interleave:
+        records.sort(key=lambda r: (r[0], r[1]))
+    for _, _, payload in records:
+        out += _ulog_message("D", payload)
+    path.write_bytes(bytes(out))
+    return path
+
+
+_DF_TYPES = {"Q": 8, "f": 4, "B": 1, "I": 4, "d": 8}
+
+
+def write_dataflash(path: Path, messages: dict) -> Path:
+    """Write a DataFlash ``.bin`` log.
+
+    Parameters
+    ----------
+    path : Path
+    messages : dict
+        ``name -> (format, columns, rows)``: ``format`` the format characters (``Q`` uint64,
+        ``f`` float, ``B`` uint8, ``I`` uint32, ``d`` double), ``columns`` the field names,
+        ``rows`` a dict of equal-length arrays with every column; ``TimeUS`` [µs] orders them.
+    """
+    out = bytearray()
+    records = []
+    for type_id, (name, (fmt, columns, rows)) in enumerate(messages.items(), start=129):
+        length = 3 + sum(_DF_TYPES[c] for c in fmt)
+        out += struct.pack(
+            "<BBBBB4s16s64s",
+            0xA3,
+            0x95,
+            0x80,
+            type_id,
+            length,
+            name.encode(),
+            fmt.encode(),
+            ",".join(columns).encode(),
+        )
+        n = len(rows[columns[0]])
+        for k in range(n):
+            values = [
+                int(rows[c][k]) if f in "QBI" else float(rows[c][k])
+                for f, c in zip(fmt, columns, strict=True)
+            ]
+            body = struct.pack("<BBB" + fmt, 0xA3, 0x95, type_id, *values)
+            records.append((float(rows["TimeUS"][k]) if "TimeUS" in rows else k, type_id, body))
+    records.sort(key=lambda r: (r[0], r[1]))
+    for _, _, body in records:
+        out += body
+    path.write_bytes(bytes(out))
+    return path
+
+
+def microseconds(time_s) -> np.ndarray:
+    """Times [s] as integer microseconds."""
+    return np.round(np.asarray(time_s) * 1e6).astype(np.int64)

@@ -1,0 +1,271 @@
+"""Flight-log readers, resampling and identification from logs the tests write themselves.
+
+Truth: a known linear roll-rate loop ``p/p_cmd = ωn² e^(-τs) / (s² + 2ζωn s + ωn²)`` excited by
+the bundled roll sweep FTM (designed from the loop's exact ω_BW and ω180), its exact response
+and the exact ADS-33E bandwidth of ``φ/p_cmd`` (:func:`hqcert.metrics.bandwidth.bandwidth` on
+the transfer function with the exact delay).
+"""
+
+from __future__ import annotations
+
+import json
+
+import control
+import numpy as np
+import pytest
+from scipy import signal
+
+from flightlogs import microseconds, write_dataflash, write_ulog
+from hqcert.cli.main import main
+from hqcert.criteria.ftm_catalogue import load_catalogue
+from hqcert.errors import InputError
+from hqcert.flightdata import identify_flight, load_record, parse_signal
+from hqcert.metrics.bandwidth import bandwidth
+from hqcert.metrics.manoeuvres import SWEEP_MARGIN, window_lengths_s
+
+OMEGA_N, ZETA, DELAY_S = 12.0, 0.6, 0.04
+RATE_PER_PCT = 0.02  # rate command per % of the FTM's sweep amplitude [rad/s]
+LOOP = control.tf([OMEGA_N**2], [1.0, 2.0 * ZETA * OMEGA_N, OMEGA_N**2])
+SWEEP_S = 40.0
+
+
+def exact_response(omega):
+    return LOOP(1j * np.asarray(omega)) * np.exp(-1j * np.asarray(omega) * DELAY_S)
+
+
+@pytest.fixture(scope="module")
+def exact_bandwidth():
+    return bandwidth(LOOP, delay_s=DELAY_S, integrate=True, band_rad_s=(0.1, 100.0))
+
+
+def fly_sweep(exact, seed: int, mirrored: bool, noise: float = 0.3):
+    """Rate command and measured rate on a 1 kHz time base: the roll sweep FTM through the loop,
+    white measurement noise of ``noise`` times the response RMS. As the library flies its
+    sweeps, the sweep runs 25 % beyond the analysis band at both ends (``SWEEP_MARGIN``)."""
+    design = load_catalogue().get("ftm.roll.sweep.hover").input
+    update = {
+        "duration_s": SWEEP_S,
+        "omega_min_per_omega_bw": SWEEP_MARGIN * design.omega_min_per_omega_bw,
+        "omega_max_per_omega_180": design.omega_max_per_omega_180 / SWEEP_MARGIN,
+    }
+    sweep = design.model_copy(update=update).design(
+        design.amplitude_pct[0], exact.omega_bw_rad_s, exact.omega_180_rad_s
+    )
+    t = np.arange(0.0, sweep.end_s + 2.0, 0.001)
+    command = (-1.0 if mirrored else 1.0) * RATE_PER_PCT * sweep.signal(t)
+    delayed = np.interp(t - DELAY_S, t, command, left=0.0)
+    _, rate, _ = signal.lsim((LOOP.num[0][0], LOOP.den[0][0]), delayed, t)
+    rng = np.random.default_rng(seed)
+    rate = rate + noise * np.std(rate) * rng.standard_normal(t.size)
+    return t, command, rate, sweep
+
+
+def _ulog(path, t, command, rate, jitter_us=0):
+    """PX4 topics: rate setpoint at 100 Hz, angular velocity at 250 Hz (timestamps from boot)."""
+    boot_us = 5_000_000
+    slow, fast = t[::10], t[::4]
+    rng = np.random.default_rng(1)
+    stamps = microseconds(fast) + boot_us + rng.integers(-jitter_us, jitter_us + 1, fast.size)
+    return write_ulog(
+        path,
+        {
+            "vehicle_rates_setpoint": (
+                [("float", "roll"), ("float", "pitch")],
+                {
+                    "timestamp": microseconds(slow) + boot_us,
+                    "roll": command[::10],
+                    "pitch": np.zeros(slow.size),
+                },
+            ),
+            "vehicle_angular_velocity": (
+                [("float", "xyz[0]"), ("float", "xyz[1]"), ("float", "xyz[2]")],
+                {
+                    "timestamp": stamps,
+                    "xyz[0]": rate[::4],
+                    "xyz[1]": np.zeros(fast.size),
+                    "xyz[2]": np.zeros(fast.size),
+                },
+            ),
+        },
+    )
+
+
+def _dataflash(path, t, command, rate):
+    """ArduPilot RATE message at 500 Hz in deg/s."""
+    k = np.arange(0, t.size, 2)
+    return write_dataflash(
+        path,
+        {
+            "RATE": (
+                "Qffff",
+                ["TimeUS", "RDes", "R", "Out", "PDes"],
+                {
+                    "TimeUS": microseconds(t[k]) + 2_000_000,
+                    "RDes": np.degrees(command[k]),
+                    "R": np.degrees(rate[k]),
+                    "Out": np.zeros(k.size),
+                    "PDes": np.zeros(k.size),
+                },
+            )
+        },
+    )
+
+
+@pytest.fixture(scope="module")
+def logs(tmp_path_factory, exact_bandwidth):
+    folder = tmp_path_factory.mktemp("logs")
+    flights = [fly_sweep(exact_bandwidth, seed, mirrored=bool(seed % 2)) for seed in (0, 1)]
+    ulogs = [_ulog(folder / f"sweep{k}.ulg", *f[:3], jitter_us=200) for k, f in enumerate(flights)]
+    bins = [_dataflash(folder / f"sweep{k}.bin", *f[:3]) for k, f in enumerate(flights)]
+    return {"ulog": ulogs, "dataflash": bins, "flights": flights, "sweep": flights[0][3]}
+
+
+SIGNALS = {
+    "ulog": ("vehicle_rates_setpoint.roll:rad/s", "vehicle_angular_velocity.xyz[0]:rad/s"),
+    "dataflash": ("RATE.RDes:deg/s", "RATE.R:deg/s"),
+}
+
+
+def test_parse_signal():
+    assert parse_signal("RATE.R:deg/s").unit == "deg/s"
+    spec = parse_signal("vehicle_angular_velocity.xyz[0]")
+    assert (spec.group, spec.field, spec.unit) == ("vehicle_angular_velocity", "xyz[0]", None)
+    with pytest.raises(InputError, match="unknown unit 'degs'"):
+        parse_signal("RATE.R:degs")
+
+
+@pytest.mark.parametrize("kind", ["ulog", "dataflash"])
+def test_log_resampled_to_uniform_grid(logs, kind):
+    """Values on the grid are the logged ones (to float32 and interpolation accuracy), in SI."""
+    u_name, y_name = SIGNALS[kind]
+    record = load_record(logs[kind][0], [u_name, y_name], window_s=(10.0, 30.0), trim="none")
+    steps = np.diff(record.time_s)
+    assert np.ptp(steps) < 1e-9
+    assert record.sample_interval_s == pytest.approx(0.01 if kind == "ulog" else 0.002, rel=1e-3)
+    assert record.time_s[0] >= 10.0 and record.time_s[-1] <= 30.0
+    t, command, _, _ = logs["flights"][0]
+    offset = 5.0 if kind == "ulog" else 2.0
+    expected = np.interp(record.time_s - offset, t, command)
+    got = record.signals[parse_signal(u_name).name]
+    assert np.max(np.abs(got - expected)) < 1e-3 * np.max(np.abs(command))
+
+
+def _band_and_windows(logs):
+    """Analysis band (inside the sweep by SWEEP_MARGIN) and the library's sweep windows."""
+    sweep = logs["sweep"]
+    band = (sweep.omega_min_rad_s / SWEEP_MARGIN, SWEEP_MARGIN * sweep.omega_max_rad_s)
+    return band, window_lengths_s(band[0], SWEEP_S)
+
+
+@pytest.mark.parametrize("kind", ["ulog", "dataflash"])
+def test_identified_from_logs_against_exact(logs, kind, exact_bandwidth):
+    """Gain and phase within the random error of the exact response over the coherent band;
+    bandwidth within 2 % of the exact one; ω180 and 2ω180 inside the coherent band (no flag).
+
+    The composite random error ε_r is optimistic by a factor 4 to 5 (documented in
+    :mod:`hqcert.metrics.identification`): the RMS of error / ε_r must stay within 5 and every
+    point within 3 times that (a 3σ bound of the inflated error).
+    """
+    band, windows = _band_and_windows(logs)
+    u_name, y_name = SIGNALS[kind]
+    result = identify_flight(
+        logs[kind], u_name, [y_name], band_rad_s=band, window_lengths_s=windows, integrate=True
+    )
+    out = result.outputs[0]
+    ident = out.identified
+    inside = ident.coherent_mask()
+    assert np.count_nonzero(inside) > 0.9 * inside.size
+    ratio = ident.response[inside] / exact_response(ident.omega_rad_s[inside])
+    epsilon = ident.random_error[inside]
+    for error in (np.abs(ratio) - 1.0, np.angle(ratio)):
+        assert np.sqrt(np.mean((error / epsilon) ** 2)) <= 5.0
+        assert np.all(np.abs(error) <= 15.0 * epsilon)
+    assert out.flags == ()
+    metric = out.bandwidth
+    assert metric.omega_bw_rad_s == pytest.approx(exact_bandwidth.omega_bw_rad_s, rel=0.02)
+    assert metric.omega_180_rad_s == pytest.approx(exact_bandwidth.omega_180_rad_s, rel=0.02)
+    assert metric.tau_p_s == pytest.approx(exact_bandwidth.tau_p_s, rel=0.05)
+    assert out.unit == "rad/s per rad/s"
+
+
+def test_identify_cli_json_matches_api(logs, capsys):
+    """``hqcert identify`` of both ULog records: the JSON keys, the API's numbers, exit 0."""
+    band, windows = _band_and_windows(logs)
+    u_name, y_name = SIGNALS["ulog"]
+    argv = ["identify", *map(str, logs["ulog"]), "--input", u_name, "--output", y_name]
+    argv += ["--band", *map(str, band), "--windows", *map(str, windows), "--integrate", "--json"]
+    assert main(argv) == 0
+    data = json.loads(capsys.readouterr().out)
+    keys = ("frequency_rad_s", "gain_db", "phase_deg", "coherence", "random_error")
+    assert set(keys) | {"coherent_band_rad_s", "bandwidth", "flags"} <= set(data)
+    api = identify_flight(
+        logs["ulog"], u_name, y_name, band_rad_s=band, window_lengths_s=windows, integrate=True
+    ).outputs[0]
+    assert data["bandwidth"] == api.bandwidth.to_dict()
+    assert np.allclose(data["gain_db"], api.identified.gain_db)
+    assert len(data["records"]) == 2
+
+
+@pytest.mark.parametrize(
+    ("signal_name", "message"),
+    [
+        ("vehicle_angular_velocity.xyz[3]:rad/s", "topic 'vehicle_angular_velocity' has no field"),
+        ("vehicle_attitude.q[0]:rad", "no topic 'vehicle_attitude'"),
+    ],
+)
+def test_identify_cli_bad_log_exit_2(logs, capsys, signal_name, message):
+    argv = ["identify", str(logs["ulog"][0]), "--input", SIGNALS["ulog"][0], "--output"]
+    assert main([*argv, signal_name]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err and "sweep0.ulg" in err
+
+
+@pytest.mark.parametrize(
+    ("kind", "signal_name", "message"),
+    [
+        (
+            "ulog",
+            "vehicle_angular_velocity.xyz[3]:rad/s",
+            "topic 'vehicle_angular_velocity' has no field 'xyz\\[3\\]'",
+        ),
+        ("ulog", "vehicle_attitude.q[0]:rad", "no topic 'vehicle_attitude'"),
+        (
+            "dataflash",
+            "RATE.Y:deg/s",
+            "message 'RATE' has no field 'Y'; fields: RDes, R, Out, PDes",
+        ),
+        ("dataflash", "ATT.Roll:deg", "no message 'ATT'"),
+        ("dataflash", "RATE.R", "give the unit of 'RATE.R'"),
+    ],
+)
+def test_missing_topic_or_field_named(logs, kind, signal_name, message):
+    with pytest.raises(InputError, match=message) as caught:
+        load_record(logs[kind][0], [SIGNALS[kind][0], signal_name])
+    assert str(logs[kind][0]) in str(caught.value)
+
+
+def test_time_not_monotonic_named(tmp_path):
+    t = np.arange(0.0, 1.0, 0.01)
+    stamps = microseconds(t)
+    stamps[50] = stamps[48]
+    path = write_ulog(
+        tmp_path / "bad.ulg",
+        {"vehicle_rates_setpoint": ([("float", "roll")], {"timestamp": stamps, "roll": t})},
+        interleave=False,
+    )
+    with pytest.raises(InputError, match="vehicle_rates_setpoint field roll: time not monotonic"):
+        load_record(path, ["vehicle_rates_setpoint.roll:rad/s"])
+
+
+def test_window_outside_log_refused(logs):
+    with pytest.raises(InputError, match="outside the span"):
+        load_record(logs["dataflash"][0], list(SIGNALS["dataflash"]), window_s=(500.0, 600.0))
+
+
+def test_trim_removed(logs):
+    """Trim over the first second: the sweep starts after 1 s of zero command plus the offset."""
+    name = parse_signal(SIGNALS["dataflash"][0]).name
+    record = load_record(logs["dataflash"][0], [SIGNALS["dataflash"][0]], trim=0.5)
+    assert record.info[name].trim == pytest.approx(0.0, abs=1e-9)
+    mean = load_record(logs["dataflash"][0], [SIGNALS["dataflash"][0]])
+    assert np.mean(mean.signals[name]) == pytest.approx(0.0, abs=1e-12)
