@@ -258,3 +258,27 @@ def test_cruise_criteria_refuse_a_powered_trim(aircraft):
 
     with pytest.raises(InputError, match="wing-borne"):
         judge_cruise_modes(aircraft, trim(aircraft, TrimCondition(speed_m_s=6.0)))
+
+
+def test_transition_plan_runs_and_judges_the_wing_borne_point_once(aircraft):
+    from hqcert.assess.cruise import judge_cruise_modes
+    from hqcert.assess.run import run_assessment
+
+    results = run_assessment(REFERENCE_MODEL / "plans" / "transition.yaml")
+    checks = {c.id: c for c in results.checks}
+    assert len(checks) == 7 and all(c.level is not None for c in checks.values())
+    wing_borne = trim(aircraft, TrimCondition(speed_m_s=14.0, lift_rotors="stopped"))
+    judged = {r.level.criterion_id: r for r in judge_cruise_modes(aircraft, wing_borne).results}
+    for check_id, criterion in (
+        ("short-period-14ms-wing-borne", "mil-f-8785c.short_period.cat_b"),
+        ("dutch-roll-14ms-wing-borne", "mil-f-8785c.dutch_roll.cat_b"),
+        ("phugoid-14ms-wing-borne", "mil-f-8785c.phugoid"),
+    ):
+        assert checks[check_id].level == judged[criterion].level.level
+        assert checks[check_id].values["zeta"] == judged[criterion].quantities["zeta"]
+    assert {c.condition for c in results.modes} == {
+        "10 m/s",
+        "14 m/s powered",
+        "14 m/s wing-borne",
+    }
+    assert results.mhqrm is not None

@@ -12,11 +12,11 @@ from dataclasses import dataclass
 from typing import Literal
 
 from hqcert.criteria import modes as classify
-from hqcert.criteria.library import LevelResult, evaluate, load_criteria
+from hqcert.criteria.library import Criterion, LevelResult, evaluate, load_criteria
 from hqcert.dynamics.linearize import linearize_bare_airframe
 from hqcert.dynamics.trim import TrimResult
 from hqcert.errors import InputError
-from hqcert.metrics.modes import modes
+from hqcert.metrics.modes import Mode, modes
 from hqcert.model.load import Aircraft
 from hqcert.resources import data_dir
 
@@ -43,6 +43,8 @@ class CruiseModeResult:
     level : LevelResult
         Level, margin and status; undefined (``level.level is None``) with ``level.reason``
         when no mode of the kind exists (``mode_reason``).
+    chosen : Mode or None
+        The mode judged.
     mode_reason : str or None
         Why no mode was chosen.
     """
@@ -50,6 +52,7 @@ class CruiseModeResult:
     mode: str
     quantities: dict
     level: LevelResult
+    chosen: Mode | None
     mode_reason: str | None
 
     def to_dict(self) -> dict:
@@ -103,17 +106,36 @@ def judge_cruise_modes(
         raise InputError(
             "MIL-F-8785C cruise criteria apply to a wing-borne trim (lift rotors stopped)"
         )
-    found = modes(linearize_bare_airframe(aircraft, result))
+    found = bare_airframe_modes(aircraft, result)
     library = load_criteria(data_dir("requirements") / "mil-f-8785c.yaml")
-    judged = []
-    for criterion in library.criteria:
-        if category not in criterion.categories or criterion.metric.name not in CLASSIFIERS:
-            continue
-        choice = CLASSIFIERS[criterion.metric.name](found)
-        quantities = choice.quantities
-        judged.append(
-            CruiseModeResult(
-                criterion.metric.name, quantities, evaluate(criterion, quantities), choice.reason
-            )
-        )
+    judged = [
+        judge_mode(criterion, found)
+        for criterion in library.criteria
+        if category in criterion.categories and criterion.metric.name in CLASSIFIERS
+    ]
     return CruiseJudgement(result.condition.speed_m_s, category, tuple(judged))
+
+
+def bare_airframe_modes(aircraft: Aircraft, result: TrimResult) -> list[Mode]:
+    """Modes of the bare airframe at a trim (controls fixed), the modes fixed-wing criteria read."""
+    return modes(linearize_bare_airframe(aircraft, result))
+
+
+def judge_mode(criterion: Criterion, found: list[Mode]) -> CruiseModeResult:
+    """One modal criterion on the mode of its kind (``criterion.metric.name``) among ``found``.
+
+    Raises
+    ------
+    InputError
+        When the criterion reads no fixed-wing mode kind.
+    """
+    kind = criterion.metric.name
+    if kind not in CLASSIFIERS:
+        raise InputError(
+            f"criterion {criterion.id} reads {kind!r}, not a mode of {', '.join(CLASSIFIERS)}"
+        )
+    choice = CLASSIFIERS[kind](found)
+    quantities = choice.quantities
+    return CruiseModeResult(
+        kind, quantities, evaluate(criterion, quantities), choice.mode, choice.reason
+    )

@@ -23,8 +23,9 @@ class FlightCondition(_Frozen):
 
     ``pitch_deg`` prescribes the trim pitch attitude in forward flight (default level when the
     aircraft has pushers); ``interference`` switches the rotor-wake interference tables
-    (default: as the model file says). ``phase`` (phase of flight) and ``envelope`` (normal,
-    operational or limit flight envelope) place the condition in the MHQRM matrix.
+    (default: as the model file says); ``lift_rotors: stopped`` trims wing-borne with the lift
+    motors off (:mod:`hqcert.dynamics.trim`). ``phase`` (phase of flight) and ``envelope``
+    (normal, operational or limit flight envelope) place the condition in the MHQRM matrix.
     """
 
     name: str
@@ -34,6 +35,7 @@ class FlightCondition(_Frozen):
     altitude_m: Annotated[float, Field(ge=0.0, le=11000.0)] = 0.0
     pitch_deg: Annotated[float, Field(ge=-45.0, le=45.0)] | None = None
     interference: bool | None = None
+    lift_rotors: Literal["powered", "stopped"] = "powered"
     phase: str | None = None
     envelope: Literal["NFE", "OFE", "LFE"] = "NFE"
 
@@ -48,6 +50,7 @@ class FlightCondition(_Frozen):
             altitude_m=self.altitude_m,
             pitch_deg=self.pitch_deg,
             interference=self.interference,
+            lift_rotors=self.lift_rotors,
         )
 
 
@@ -100,6 +103,14 @@ class DampingCheck(_Check):
     axis: Literal["pitch", "roll", "yaw"]
 
 
+class ModeCheck(_Check):
+    """A fixed-wing modal criterion (MIL-F-8785C) on the bare-airframe mode of its kind
+    (short period, phugoid, Dutch roll, roll subsidence, spiral; controls fixed) at a
+    wing-borne condition; the criterion names the mode (:mod:`hqcert.assess.cruise`)."""
+
+    metric: Literal["mode"]
+
+
 class HeaveCheck(_Check):
     """Height response to a collective step in hover (T_ḣeq, τ_ḣeq)."""
 
@@ -130,6 +141,7 @@ Check = Annotated[
     | QuicknessCheck
     | ControlPowerCheck
     | DampingCheck
+    | ModeCheck
     | HeaveCheck
     | CouplingCheck
     | TurbulenceCheck,

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from hqcert import __version__
+from hqcert.assess.cruise import bare_airframe_modes, judge_mode
 from hqcert.assess.disturbances import transient_values, turbulence_response
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
@@ -117,6 +118,10 @@ class ConditionEvidence:
         )
         expected = {a: self.analytic_bandwidth(a, (0.1, 300.0)) for a in axes}
         return manoeuvres.identified_bandwidth(self.aircraft, self.trim, tuple(axes), expected)
+
+    @functools.cached_property
+    def bare_airframe_modes(self) -> list[Mode]:
+        return bare_airframe_modes(self.aircraft, self.trim)
 
     @functools.cached_property
     def control_power(self) -> dict:
@@ -369,6 +374,14 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
         detail = {"mode": None if mode is None else mode.to_dict(), "selection": why}
         level = evaluate(criterion, values)
         reason = None if mode is not None else why
+    elif check.metric == "mode":
+        judged = judge_mode(criterion, evidence.bare_airframe_modes)
+        values = {k: judged.quantities[k] for k in criterion.inputs}
+        detail = {
+            "mode": None if judged.chosen is None else judged.chosen.to_dict(),
+            "selection": judged.mode_reason,
+        }
+        level, reason = judged.level, judged.mode_reason
     elif check.metric == "heave":
         fit = evidence.heave(check.step_pct)
         detail = fit.to_dict()
