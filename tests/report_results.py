@@ -187,7 +187,9 @@ def hand_built_results(
             "python": "3.11",
             "packages": {"numpy": "2"},
             "random_seed": None,
-            "input_files_sha256": {"plan/hand-built.yaml": "0" * 64},
+            "inputs": [
+                {"role": "plan", "path": "hand-built.yaml", "sha256": "0" * 64, "bundled": False}
+            ],
         },
         fidelity=fidelity,
     )

@@ -27,7 +27,7 @@ def test_assess_fast_plan_passes_and_writes_report(tmp_path, capsys):
     out = tmp_path / "report"
     assert main(["assess", str(FAST_PLAN), "--output", str(out)]) == 0
     stdout = capsys.readouterr().out
-    assert "PASS: all 3 gated checks passed" in stdout
+    assert "PASS — all 3 gated checks meet their required Level" in stdout
     results = json.loads((out / "results.json").read_text())
     assert results["passed"] is True
     assert [c["id"] for c in results["checks"]] == [
@@ -81,7 +81,7 @@ def test_failing_gate_exits_1_and_names_the_check(model_copy, tmp_path, capsys):
     results = json.loads((out / "results.json").read_text())
     assert results["gated_failures"] == ["pitch-bandwidth-hover"]
     assert "FAIL pitch-bandwidth-hover: Level 2 (required 1)" in stdout
-    assert "FAILED gated checks: pitch-bandwidth-hover" in stdout
+    assert "FAIL — gated checks failing: pitch-bandwidth-hover" in stdout
     check = results["checks"][0]
     assert check["level"] == 2 and "Level 1 is required" in check["reason"]
     assert -100 < check["margin_pct"] < 0

@@ -76,6 +76,12 @@ def test_bad_catalogues_name_the_file_and_field(tmp_path, reference_aircraft):
     bad.write_text(yaml.safe_dump(data))
     with pytest.raises(InputError, match="duplicate failure ids"):
         load_failures(bad)
+    data = yaml.safe_load(CATALOGUE.read_text())
+    data["aircraft"] = "another-evtol"
+    bad.write_text(yaml.safe_dump(data))
+    load_failures(bad)  # without a model there is nothing to compare the name with
+    with pytest.raises(InputError, match=r"failures.yaml: aircraft: .*'another-evtol'.*'polimi"):
+        load_failures(bad, reference_aircraft)
 
 
 def test_apply_failure_returns_a_new_aircraft(reference_aircraft, catalogue):

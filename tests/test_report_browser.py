@@ -43,6 +43,13 @@ window.addEventListener("load", () => {
     const r = s.getBoundingClientRect();
     return [r.width, r.height];
   });
+  const wide = [...document.querySelectorAll("table")]
+    .map((t) => [t.className || t.id || "table", t.getBoundingClientRect().width,
+                 t.parentElement.clientWidth])
+    .filter(([, width, room]) => width > room + 0.5);
+  const clipped = [...document.querySelectorAll("td, th")]
+    .filter((c) => c.scrollWidth > c.clientWidth + 1)
+    .map((c) => c.textContent.slice(0, 60));
   const probe = document.createElement("pre");
   probe.id = "hqcert-probe";
   probe.textContent = JSON.stringify({
@@ -52,6 +59,8 @@ window.addEventListener("load", () => {
     scripts: document.querySelectorAll("script").length,
     resources: performance.getEntriesByType("resource").map((r) => r.name),
     title: document.title,
+    wide_tables: wide,
+    clipped_cells: clipped,
   });
   document.body.appendChild(probe);
 });
@@ -135,6 +144,24 @@ def test_report_loads_without_errors_and_shows_the_figures(report_html, tmp_path
     console = [line for line in run.stderr.splitlines() if "CONSOLE" in line]
     assert not [line for line in console if "Uncaught" in line or "rror" in line], console
     assert "&lt;script&gt;alert" in run.stdout
+
+
+def test_no_table_is_wider_than_its_container_at_1280_px(report_html, tmp_path):
+    browser = _chromium()
+    probe, _ = _probe(browser, tmp_path, report_html)
+    assert probe["wide_tables"] == []  # [class, table width, container width] of the culprits
+    assert probe["clipped_cells"] == []
+
+
+def test_the_probe_sees_a_wide_table(tmp_path):
+    browser = _chromium()
+    cells = "".join(f"<td>column-{i}-{'x' * 30}</td>" for i in range(12))
+    page = (
+        "<!DOCTYPE html><html><head><title>t</title></head><body style='width:600px'>"
+        f"<table><tr>{cells}</tr></table></body></html>"
+    )
+    probe, _ = _probe(browser, tmp_path, page)
+    assert len(probe["wide_tables"]) == 1
 
 
 def test_screenshot_is_not_blank(report_html, tmp_path):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 
 import pypdf
 import pytest
@@ -68,3 +69,33 @@ def test_pdf_declares_pdf_a_3b(reader):
     assert reader.metadata["/CreationDate"] == "D:20231114221320Z"
     assert reader.metadata["/ModDate"] == "D:20231114221320Z"
     assert reader.metadata["/Title"] == "hqcert report — hand-built"
+
+
+def _squeezed(text: str) -> str:
+    """PDF text without whitespace (table cells wrap ids across lines)."""
+    return re.sub(r"\s+", "", text)
+
+
+def checks_table_rows(pdf_text: str, check_ids: list[str]) -> dict[str, str]:
+    """The text of each check's row of the Checks table, by check id (rows in table order)."""
+    text = _squeezed(pdf_text)
+    start = text.index("checkcond.criterionvalue")
+    positions = []
+    for check_id in check_ids:
+        found = text.index(check_id, positions[-1] + 1 if positions else start)
+        positions.append(found)
+    # the last row ends where its reason row or its own section (both "<id>:") starts
+    tail = text.find(f"{check_ids[-1]}:", positions[-1] + 1)
+    ends = [*positions[1:], tail if tail > 0 else len(text)]
+    return {i: text[p:e] for i, p, e in zip(check_ids, positions, ends, strict=True)}
+
+
+def test_every_check_of_the_pdf_has_its_id_result_and_status(reader):
+    text = "\n".join(page.extract_text() for page in reader.pages)
+    checks = hand_built_results().to_dict()["checks"]
+    rows = checks_table_rows(text, [c["id"] for c in checks])
+    for check in checks:
+        row = rows[check["id"]]
+        assert check["status"] in row, (check["id"], row)
+        assert ("pass" if check["passed"] else "FAIL") in row, (check["id"], row)
+        assert ("yes" if check["gate"] else "no") in row

@@ -254,13 +254,18 @@ class Settings(_Frozen):
 
 
 class Plan(_Frozen):
-    """Top level of a plan file; ``model`` is relative to the plan's folder."""
+    """Top level of a plan file; ``model`` is relative to the plan's folder.
+
+    ``criteria``: the user's criteria files (relative to the plan), read after the bundled ones
+    in order: a criterion with a known id replaces it, a new id is added.
+    """
 
     schema_version: Literal[1] = 1
     name: Annotated[str, Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")]
     description: str = ""
     model: str
     strict: bool = False
+    criteria: list[str] = []
     conditions: list[FlightCondition] = Field(min_length=1)
     checks: list[Check] = Field(min_length=1)
     fidelity: list[FidelityEntry] = []

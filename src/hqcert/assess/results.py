@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hqcert.criteria.library import Criterion, row_limits
+from hqcert.assess.verdict import Verdict, build_verdict
 from hqcert.metrics.bandwidth import BandwidthResult
 from hqcert.metrics.modes import Mode
 
@@ -45,6 +46,9 @@ class CheckResult:
         The metric's own result (JSON-able), including the inputs flown.
     failure : str or None
         The failure case of the aircraft the check ran on (None: the nominal aircraft).
+    criterion_file, criterion_sha256 : str or None
+        The criteria file the criterion came from (``requirements/<name>`` when bundled,
+        otherwise relative to the plan's folder) and that file's SHA-256.
     probability : dict or None
         The Monte Carlo of the check (Level probabilities with Wilson intervals, the verdict
         against the plan's confidence, the parameters that drive it); None without one.
@@ -76,6 +80,8 @@ class CheckResult:
     probability: dict | None = None
     failure: str | None = None
     limits: dict | None = None
+    criterion_file: str | None = None
+    criterion_sha256: str | None = None
     samples: dict | None = field(default=None, repr=False)
     analytic: BandwidthResult | None = field(default=None, repr=False)
     identified: object | None = field(default=None, repr=False)
@@ -100,6 +106,8 @@ class CheckResult:
             "axis": self.axis,
             "criterion": self.criterion_id,
             "criterion_title": self.criterion_title,
+            "criterion_file": self.criterion_file,
+            "criterion_sha256": self.criterion_sha256,
             "values": self.values,
             "level": self.level,
             "required_level": self.required_level,
@@ -202,6 +210,11 @@ class AssessmentResults:
         return not self.gated_failures
 
     @property
+    def verdict(self) -> Verdict:
+        """The verdict block (:mod:`hqcert.assess.verdict`)."""
+        return build_verdict(self)
+
+    @property
     def caveats(self) -> list[str]:
         """Distinct caveats of the non-sourced criteria used, with the checks they affect."""
         seen: dict[str, list[str]] = {}
@@ -223,6 +236,7 @@ class AssessmentResults:
             "model": self.model_name,
             "strict": self.strict,
             "passed": self.passed,
+            "verdict": self.verdict.to_dict(),
             "gated_failures": self.gated_failures,
             "caveats": self.caveats,
             "checks": [c.to_dict() for c in self.checks],

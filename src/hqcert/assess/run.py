@@ -8,20 +8,15 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import hashlib
-import os
-import platform
-import subprocess
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 
-from hqcert import __version__
 from hqcert.assess.cruise import bare_airframe_modes, judge_mode
 from hqcert.assess.disturbances import transient_values, turbulence_response
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
+from hqcert.assess.provenance import InputFile, input_file, provenance
 from hqcert.assess.results import (
     AssessmentResults,
     CheckResult,
@@ -38,6 +33,7 @@ from hqcert.criteria.library import (
     evaluate,
     load_criteria,
 )
+from hqcert.criteria.mhqrm import MHQRM_FILE
 from hqcert.criteria.modes import axis_mode
 from hqcert.dynamics.failures import apply_failure, load_failures, mhqrm_failure_condition
 from hqcert.dynamics.linearize import linearize_closed_loop
@@ -54,10 +50,6 @@ from hqcert.resources import data_dir
 
 # attitude output and pilot input of each axis
 AXIS_SIGNALS = {"pitch": ("theta", "d_lon"), "roll": ("phi", "d_lat"), "yaw": ("psi", "d_ped")}
-_PACKAGES = (
-    *("numpy", "scipy", "control", "pandas", "pydantic", "jinja2", "matplotlib", "PyYAML"),
-    *("weasyprint", "dask", "distributed", "pyarrow", "h5py"),
-)
 
 
 def response_type(aircraft: Aircraft, axis: str) -> str:
@@ -162,11 +154,14 @@ def run_assessment(
     samples: int | None = None,
     seed: int | None = None,
     options: RunOptions | None = None,
+    criteria: tuple[str | Path, ...] = (),
 ) -> AssessmentResults:
     """Run every check of a plan, and its Monte Carlo when the plan specifies uncertainty.
 
     ``samples`` and ``seed`` override the plan's uncertainty specification; ``options`` say
-    where the Monte Carlo runs (executor, workers, saved batches, progress bar).
+    where the Monte Carlo runs (executor, workers, saved batches, progress bar). ``criteria``:
+    criteria files read after the bundled ones and the plan's ``criteria:`` (a known id is
+    replaced, a new one added).
 
     Raises
     ------
@@ -175,9 +170,11 @@ def run_assessment(
     AnalysisError
         A condition that cannot be trimmed.
     """
+    plan_path = Path(plan_path)
     plan, model_path = load_plan(plan_path)
     plan = plan.model_copy(update={"uncertainty": apply_overrides(plan.uncertainty, samples, seed)})
-    library = load_criteria()
+    user_criteria = [plan_path.parent / f for f in plan.criteria] + [Path(f) for f in criteria]
+    library = load_criteria(overrides=user_criteria)
     for check in plan.checks:
         check_admissible(library.get(check.criterion), plan.strict)
     for case in plan.failures.cases if plan.failures else ():
@@ -191,25 +188,25 @@ def run_assessment(
                 f"fidelity test {entry.id} rests on {status} tolerances; strict runs refuse it"
             )
     aircraft = load_model(model_path)
+    inputs = _inputs(plan, plan_path, model_path, aircraft, library)
     evidence = {c.name: ConditionEvidence(aircraft, c, plan) for c in plan.conditions}
     checks = tuple(_run_check(check, evidence[check.condition], library) for check in plan.checks)
-    failure_checks, failure_rows = run_failures(plan, Path(plan_path), aircraft, library)
+    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library)
     uncertainty = None
     if plan.uncertainty is not None:
         uncertainty = run_uncertainty(plan, aircraft, evidence, library, options or RunOptions())
         checks = tuple(with_probability(c, uncertainty.checks[c.id]) for c in checks)
-    checks = (*checks, *failure_checks)
+    criteria_files = {
+        f.resolve(): input_file("criteria", f, plan_path.parent) for f in library.files
+    }
+    checks = tuple(_with_origin(c, library, criteria_files) for c in (*checks, *failure_checks))
     matrix = None if plan.mhqrm is None else assess_mhqrm(plan, checks, uncertainty, failure_rows)
-    fidelity = run_plan_fidelity(plan, Path(plan_path), aircraft, tolerances)
+    fidelity = run_plan_fidelity(plan, plan_path, aircraft, tolerances)
     condition_modes = tuple(
         ConditionModes(e.name, e.linear.name, plan.settings.pade_order, e.modes)
         for e in evidence.values()
     )
-    files = [*library.files, tolerances_file()]
-    references = [(Path(plan_path).parent / f.reference).resolve() for f in plan.fidelity]
-    provenance = _provenance(Path(plan_path), aircraft, files, references)
-    if uncertainty is not None:
-        provenance["random_seed"] = uncertainty.spec.seed
+    seed_used = None if uncertainty is None else uncertainty.spec.seed
     return AssessmentResults(
         plan.name,
         plan.description,
@@ -218,12 +215,49 @@ def run_assessment(
         checks,
         condition_modes,
         plan.settings.model_dump(),
-        provenance,
+        provenance(inputs, seed_used),
         fidelity,
         uncertainty,
         matrix,
         plan.mhqrm is not None and plan.mhqrm.gate,
     )
+
+
+def _inputs(
+    plan: Plan, plan_path: Path, model_path: Path, aircraft: Aircraft, library: CriteriaLibrary
+) -> list[InputFile]:
+    """Every file the run reads, with its role."""
+    folder = plan_path.parent
+    model_folder = model_path if model_path.is_dir() else model_path.parent
+    records = [input_file("plan", plan_path, folder)]
+    for name in aircraft.file_sha256:
+        role = "model" if name.endswith((".yaml", ".yml")) else "model table"
+        records.append(input_file(role, model_folder / name, folder))
+    if plan.uncertainty_file is not None:
+        records.append(input_file("uncertainty", folder / plan.uncertainty_file, folder))
+    if plan.failures is not None:
+        records.append(input_file("failures", folder / plan.failures.file, folder))
+    if any(c.metric == "turbulence" for c in plan.checks):
+        records.append(input_file("disturbance levels", disturbance_levels_file(), folder))
+    records += [input_file("criteria", f, folder) for f in library.files]
+    if plan.fidelity:
+        records.append(input_file("tolerances", tolerances_file(), folder))
+    if plan.mhqrm is not None:
+        records.append(input_file("MHQRM table", mhqrm_file(), folder))
+    for entry in plan.fidelity:
+        reference = (folder / entry.reference).resolve()
+        records.append(input_file("reference data", reference, folder))
+        sidecar = Path(f"{reference}.yaml")
+        if sidecar.is_file():
+            records.append(input_file("reference data", sidecar, folder))
+    return records
+
+
+def _with_origin(check: CheckResult, library, files: dict[Path, InputFile]) -> CheckResult:
+    """The check with the file its criterion came from and that file's SHA-256 (``files``: the
+    criteria files by resolved path)."""
+    record = files[library.origin(check.criterion_id).resolve()]
+    return dataclasses.replace(check, criterion_file=record.path, criterion_sha256=record.sha256)
 
 
 def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tuple:
@@ -490,45 +524,11 @@ def tolerances_file() -> Path:
     return data_dir("requirements") / "cs-fstd-h.yaml"
 
 
-def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+def disturbance_levels_file() -> Path:
+    """The bundled disturbance-level file."""
+    return data_dir("requirements") / "disturbances.yaml"
 
 
-def _git_commit() -> str | None:
-    source = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(
-            ["git", "-C", str(source), "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            timeout=5,
-            check=True,
-        )
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None
-
-
-def _provenance(plan_path: Path, aircraft: Aircraft, criteria_files, reference_files=()) -> dict:
-    """Input-file hashes, versions and the time stamp (``SOURCE_DATE_EPOCH`` when set)."""
-    versions = {}
-    for name in _PACKAGES:
-        try:
-            versions[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            versions[name] = None
-    files = {f"plan/{plan_path.name}": _sha256(plan_path)}
-    files |= {f"model/{name}": digest for name, digest in sorted(aircraft.file_sha256.items())}
-    for path in criteria_files:
-        files[f"requirements/{Path(path).name}"] = _sha256(Path(path))
-    for path in reference_files:
-        files[f"reference/{Path(path).name}"] = _sha256(Path(path))
-    return {
-        "hqcert_version": __version__,
-        "git_commit": _git_commit(),
-        "python": platform.python_version(),
-        "packages": versions,
-        "input_files_sha256": files,
-        "source_date_epoch": os.environ.get("SOURCE_DATE_EPOCH"),
-        "random_seed": None,
-    }
+def mhqrm_file() -> Path:
+    """The bundled MHQRM matrix file."""
+    return data_dir("requirements") / MHQRM_FILE

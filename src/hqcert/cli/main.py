@@ -53,6 +53,14 @@ def build_parser() -> argparse.ArgumentParser:
     assess = sub.add_parser("assess", help="run an assessment plan and write the report")
     assess.add_argument("plan", nargs="?", help="plan file (default: the bundled example)")
     assess.add_argument("--output", "-o", help="output folder (default: reports/<plan name>)")
+    assess.add_argument(
+        "--criteria",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="criteria file read after the bundled ones and the plan's (repeatable): a known "
+        "criterion id is replaced, a new one added",
+    )
     mc = assess.add_argument_group("Monte Carlo (needs an uncertainty specification in the plan)")
     mc.add_argument(
         "--samples",
@@ -313,20 +321,23 @@ def _cmd_assess(args) -> int:
         store=None if args.resume is None else Path(args.resume),
         progress=not args.quiet,
     )
-    results = run_assessment(plan_path, samples=args.samples, seed=args.seed, options=options)
+    results = run_assessment(
+        plan_path,
+        samples=args.samples,
+        seed=args.seed,
+        options=options,
+        criteria=tuple(args.criteria),
+    )
     out_dir = Path(args.output) if args.output else Path("reports") / results.plan_name
     written = write_outputs(results, out_dir)
     for item in (*results.checks, *results.fidelity):
         print(item.summary_line())
     for path in written:
         print(f"wrote {path}")
-    failed = results.gated_failures
-    if failed:
-        print(f"FAILED gated checks: {', '.join(failed)}")
-        return EXIT_FAILED_CHECK
-    gated = sum(c.gate for c in (*results.checks, *results.fidelity))
-    print(f"PASS: all {gated} gated checks passed")
-    return EXIT_OK
+    verdict = results.verdict
+    for line in (verdict.headline, *verdict.lines):
+        print(line)
+    return EXIT_OK if verdict.passed else EXIT_FAILED_CHECK
 
 
 def _fidelity_of_data(args, data_path: Path):

@@ -661,6 +661,7 @@ class CriteriaLibrary(_Frozen):
     documents: dict[str, NonBlank] = Field(min_length=1)
     criteria: tuple[Criterion, ...] = Field(min_length=1)
     _files: tuple[Path, ...] = PrivateAttr(default=())
+    _origins: dict[str, Path] = PrivateAttr(default_factory=dict)
 
     @field_validator("documents")
     @classmethod
@@ -696,6 +697,10 @@ class CriteriaLibrary(_Frozen):
         """Criterion ids in file order."""
         return tuple(c.id for c in self.criteria)
 
+    def origin(self, criterion_id: str) -> Path | None:
+        """The file the criterion ``criterion_id`` was read from (None when built in code)."""
+        return self._origins.get(criterion_id)
+
     def get(self, criterion_id: str) -> Criterion:
         """The criterion with id ``criterion_id``.
 
@@ -709,27 +714,34 @@ class CriteriaLibrary(_Frozen):
 
 def load_criteria(
     paths: str | os.PathLike | Sequence[str | os.PathLike] | None = None,
+    *,
+    overrides: Sequence[str | os.PathLike] = (),
 ) -> CriteriaLibrary:
-    """Read and validate one criteria file, or several into one library.
+    """Read and validate one criteria file, or several into one library, then the user's files.
 
     Parameters
     ----------
     paths : path-like or sequence of path-like, optional
         One file, or several in order; by default the bundled criteria set, the ``requirements/``
         files :data:`REQUIREMENTS_FILES` (ADS-33E-PRF, MIL-F-8785C, then the applicant assumptions).
+        A criterion id may appear in one of them only.
+    overrides : sequence of path-like
+        Criteria files read after ``paths``, in order (a plan's ``criteria:``, ``hqcert assess
+        --criteria``): a criterion whose id is already known replaces it, a new id is added.
 
     Returns
     -------
     CriteriaLibrary
-        The validated criteria, of every file in file order, with ``files`` the files read. For
-        several files ``documents`` is the union of the files' documents and ``document`` the main
-        document of the first file.
+        The validated criteria, of every file in file order (a replaced criterion keeps its
+        place), with ``files`` the files read and ``origin(id)`` the file each criterion came
+        from. For several files ``documents`` is the union of the files' documents and
+        ``document`` the main document of the first file.
 
     Raises
     ------
     InputError
-        When a file is missing or malformed, when a criterion id repeats across files, or when two
-        files cite the same document key with different texts, naming the file and the field.
+        When a file is missing or malformed, when a criterion id repeats across ``paths``, or when
+        two files cite the same document key with different texts, naming the file and the field.
     """
     if paths is None:
         files = [data_dir("requirements") / name for name in REQUIREMENTS_FILES]
@@ -739,18 +751,29 @@ def load_criteria(
         files = [Path(p) for p in paths]
     if not files:
         raise InputError("no criteria files given")
-    libraries = [validate(CriteriaLibrary, read_yaml(file), file=file) for file in files]
-    library = libraries[0] if len(libraries) == 1 else _merge(files, libraries)
-    library._files = tuple(files)
+    extra = [Path(p) for p in overrides]
+    libraries = [validate(CriteriaLibrary, read_yaml(file), file=file) for file in files + extra]
+    if len(libraries) == 1:
+        library = libraries[0]
+        origins = dict.fromkeys(library.ids, files[0])
+    else:
+        library, origins = _merge(files + extra, libraries, replaceable=len(files))
+    library._files = tuple(files + extra)
+    library._origins = origins
     return library
 
 
-def _merge(files: list[Path], libraries: list[CriteriaLibrary]) -> CriteriaLibrary:
-    """One library of the criteria of ``libraries`` (read from ``files``), ids unique."""
-    id_files: dict[str, Path] = {}
+def _merge(
+    files: list[Path], libraries: list[CriteriaLibrary], *, replaceable: int
+) -> tuple[CriteriaLibrary, dict[str, Path]]:
+    """One library of the criteria of ``libraries`` (read from ``files``) and the file of each
+    criterion. Ids are unique across the first ``replaceable`` files; a later file replaces a
+    criterion of the same id."""
+    origins: dict[str, Path] = {}
+    merged: dict[str, Criterion] = {}
     document_files: dict[str, Path] = {}
     documents: dict[str, str] = {}
-    for file, library in zip(files, libraries, strict=True):
+    for position, (file, library) in enumerate(zip(files, libraries, strict=True)):
         for key, text in library.documents.items():
             if documents.setdefault(key, text) != text:
                 raise InputError(
@@ -760,19 +783,21 @@ def _merge(files: list[Path], libraries: list[CriteriaLibrary]) -> CriteriaLibra
                 )
             document_files.setdefault(key, file)
         for index, criterion in enumerate(library.criteria):
-            if criterion.id in id_files:
+            if criterion.id in origins and position < replaceable:
                 raise InputError(
-                    f"criterion id {criterion.id!r} is already defined in {id_files[criterion.id]}",
+                    f"criterion id {criterion.id!r} is already defined in {origins[criterion.id]}",
                     file=file,
                     field=f"criteria.{index}.id",
                 )
-            id_files[criterion.id] = file
-    return CriteriaLibrary(
+            origins[criterion.id] = file
+            merged[criterion.id] = criterion
+    library = CriteriaLibrary(
         schema_version=1,
         document=libraries[0].document,
         documents=documents,
-        criteria=tuple(c for library in libraries for c in library.criteria),
+        criteria=tuple(merged.values()),
     )
+    return library, origins
 
 
 @dataclass(frozen=True)

@@ -209,7 +209,7 @@ class FailureCatalogue(Frozen):
 
 
 def load_failures(path: str | Path, aircraft: Aircraft | None = None) -> FailureCatalogue:
-    """Read a failure catalogue; with ``aircraft``, check its rotor names too.
+    """Read a failure catalogue; with ``aircraft``, check its ``aircraft:`` name and rotor names.
 
     Raises
     ------
@@ -221,6 +221,13 @@ def load_failures(path: str | Path, aircraft: Aircraft | None = None) -> Failure
     file = Path(path)
     catalogue = validate(FailureCatalogue, read_yaml(file), file=file)
     if aircraft is not None:
+        if catalogue.aircraft != aircraft.name:
+            raise InputError(
+                f"the failure cases are for aircraft {catalogue.aircraft!r}, the model is "
+                f"{aircraft.name!r}",
+                file=file,
+                field="aircraft",
+            )
         for i, case in enumerate(catalogue.failures):
             try:
                 _check_rotors(aircraft, case)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -19,6 +20,7 @@ import numpy as np
 from markupsafe import Markup
 
 from hqcert.assess.results import AssessmentResults, CheckResult
+from hqcert.formatting import format_number, format_quantity, unit_of
 from hqcert.report.figures import (
     bode_svg,
     chart_svg,
@@ -40,11 +42,19 @@ _AXIS_LABELS = {
 }
 
 
-def _fmt(value, pattern: str = "%.3f") -> str:
-    """Format a number for the report; ``None`` prints as an em dash."""
-    if isinstance(value, str):  # "inf"/"-inf" of results.json (a departure)
-        return {"inf": "∞", "-inf": "−∞"}.get(value, value)
-    return "—" if value is None else pattern % value
+def _fmt(value, pattern: str | None = None) -> str:
+    """Format a number for the report: with ``pattern`` (``"%+.0f %%"``) as it says, otherwise
+    to three significant digits (:func:`hqcert.formatting.format_number`); ``None`` prints as an
+    em dash."""
+    if pattern is None or value is None or isinstance(value, str):
+        return format_number(value)
+    return pattern % value
+
+
+def _breakable(text) -> Markup:
+    """``text`` escaped, with a line-break opportunity after every ``.`` and ``_`` followed by a
+    letter (long ids wrap in narrow table cells at their separators, numbers stay whole)."""
+    return Markup(re.sub(r"([._])(?=[A-Za-z])", r"\1<wbr>", str(Markup.escape(text))))
 
 
 def _pci(entry: dict | None) -> str:
@@ -68,14 +78,6 @@ def _p_meet(probability: dict | None, required_level: int) -> dict | None:
     if not probability or not probability.get("probabilities"):
         return None
     return probability["probabilities"]["at_least"][str(required_level)]
-
-
-_UNITS = (("_rad_s", "rad/s"), ("_per_s", "1/s"), ("_deg", "deg"), ("_pct", "%"), ("_s", "s"))
-
-
-def _unit(quantity: str) -> str:
-    """Unit of a quantity from its name's suffix (``-`` for a ratio such as ``zeta``)."""
-    return next((unit for suffix, unit in _UNITS if quantity.endswith(suffix)), "-")
 
 
 def _threshold_boundaries(limits: dict | None, quantity: str) -> dict[str, float] | None:
@@ -129,7 +131,7 @@ def _check_figures(check: CheckResult) -> dict:
                 histogram_svg(
                     quantity,
                     np.asarray(values, dtype=float),
-                    _unit(quantity),
+                    unit_of(quantity),
                     _threshold_boundaries(check.limits, quantity),
                     f"{check.id}: {quantity}",
                     nominal=nominal,
@@ -201,6 +203,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
     data = document if document is not None else _results_document(results, mhqrm)
     figures = {check.id: _check_figures(check) for check in results.checks}
     fidelity_figures = {f.id: fidelity_svg(f.to_dict()) for f in results.fidelity}
+    env.filters["breakable"] = _breakable
     template = env.get_template("report.html.j2")
     moment = source_date()
     return template.render(
@@ -210,6 +213,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
         fidelity_figures=fidelity_figures,
         mc=_monte_carlo_figures(results, data),
         fmt=_fmt,
+        value_text=format_quantity,
         pci=_pci,
         pci2=_pci2,
         p_meet=_p_meet,
