@@ -217,7 +217,7 @@ def test_check_probabilities_appear_formatted(mc_html, mc_results):
     assert "Convergence: converged" in mc_html
     assert "<code>control_laws.sensor_delay_s</code> -0.93" in mc_html
     # the summary table: P(Level ≤ required) with its interval, an em dash without a probability
-    summary = _section(mc_html, "<h2>Checks</h2>", "</table>")
+    summary = _section(mc_html, '<h2 id="checks">Checks</h2>', "</table>")
     assert "<th>P(Level ≤ req.)</th>" in summary
     lo, hi = meet["ci95"]
     assert (

@@ -33,7 +33,6 @@ from hqcert.criteria.library import (
     evaluate,
     load_criteria,
 )
-from hqcert.criteria.mhqrm import MHQRM_FILE
 from hqcert.criteria.modes import axis_mode
 from hqcert.dynamics.failures import apply_failure, load_failures, mhqrm_failure_condition
 from hqcert.dynamics.linearize import linearize_closed_loop
@@ -45,6 +44,7 @@ from hqcert.metrics import manoeuvres
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes
 from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
+from hqcert.mhqrm.matrix import MHQRM_FILE
 from hqcert.model.load import Aircraft, load_model
 from hqcert.resources import data_dir
 
