@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hqcert.criteria.library import Criterion, row_limits
 from hqcert.assess.verdict import Verdict, build_verdict
+from hqcert.criteria.library import Criterion, row_limits
 from hqcert.metrics.bandwidth import BandwidthResult
 from hqcert.metrics.modes import Mode
 
