@@ -109,3 +109,47 @@ def write_dataflash(path: Path, messages: dict) -> Path:
 def microseconds(time_s) -> np.ndarray:
     """Times [s] as integer microseconds."""
     return np.round(np.asarray(time_s) * 1e6).astype(np.int64)
+
+
+#: synthetic multirotor roll axis: p/δ = K ωn² e^(-τs) / (s² + 2ζωn s + ωn²) [deg/s per %]
+ROLL_GAIN, ROLL_OMEGA_N, ROLL_ZETA, ROLL_DELAY_S = 2.0, 14.0, 0.55, 0.03
+SWEEP_BAND_RAD_S = (0.5, 40.0)
+
+
+def synthetic_roll_sweep_csv(path: Path, *, seed: int = 7, duration_s: float = 90.0) -> Path:
+    """A SYNTHETIC roll-rate sweep record of a multirotor, written as CSV with units in the
+    header (``time_s``, ``stick [%]``, ``p [deg/s]``) at 250 Hz, and a sidecar saying so.
+
+    The noise a real record has: gyro vibration (a rotor harmonic at 37 Hz plus broadband
+    noise), gusts (white noise through a 1.5 rad/s first-order filter, entering at the input so
+    they pass through the roll dynamics) and low-frequency drift (gyro bias: a ramp and a
+    0.03 Hz wander). The pilot's sweep runs over ``SWEEP_BAND_RAD_S``.
+    """
+    from scipy import signal
+
+    from hqcert.ftm.signals import frequency_sweep
+
+    rng = np.random.default_rng(seed)
+    fine = np.arange(0.0, duration_s, 0.001)
+    stick = frequency_sweep(fine, 10.0, *SWEEP_BAND_RAD_S, start_s=2.0, duration_s=duration_s - 4)
+    gust_white = rng.standard_normal(fine.size) * 6.0
+    gust = signal.lfilter(*signal.bilinear([1.5], [1.0, 1.5], fs=1000.0), gust_white)
+    plant = ([ROLL_GAIN * ROLL_OMEGA_N**2], [1.0, 2 * ROLL_ZETA * ROLL_OMEGA_N, ROLL_OMEGA_N**2])
+    delayed = np.interp(fine - ROLL_DELAY_S, fine, stick + gust, left=0.0)
+    _, rate, _ = signal.lsim(plant, delayed, fine)
+    drift = 1.5 + 0.04 * fine + 2.0 * np.sin(2 * np.pi * 0.03 * fine + 0.4)
+    vibration = 4.0 * np.sin(2 * np.pi * 37.0 * fine) + 1.5 * rng.standard_normal(fine.size)
+    logged = slice(None, None, 4)  # 250 Hz
+    frame = {
+        "time_s": fine[logged],
+        "stick [%]": stick[logged] + 0.2 * rng.standard_normal(fine[logged].size),
+        "p [deg/s]": (rate + drift + vibration)[logged],
+    }
+    header = ",".join(frame)
+    rows = np.column_stack(list(frame.values()))
+    path.write_text(header + "\n" + "\n".join(",".join(f"{v:.6f}" for v in r) for r in rows))
+    Path(f"{path}.yaml").write_text(
+        "notes: 'SYNTHETIC roll-rate sweep of a multirotor, not flight data; known roll "
+        "dynamics with gyro vibration, gusts and drift, written by the hqcert tests'\n"
+    )
+    return path

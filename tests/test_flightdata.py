@@ -9,13 +9,26 @@ the transfer function with the exact delay).
 from __future__ import annotations
 
 import json
+import math
+import sys
 
 import control
 import numpy as np
+import pandas as pd
 import pytest
 from scipy import signal
 
-from flightlogs import microseconds, write_dataflash, write_ulog
+from flightlogs import (
+    ROLL_DELAY_S,
+    ROLL_GAIN,
+    ROLL_OMEGA_N,
+    ROLL_ZETA,
+    SWEEP_BAND_RAD_S,
+    microseconds,
+    synthetic_roll_sweep_csv,
+    write_dataflash,
+    write_ulog,
+)
 from hqcert.cli.main import main
 from hqcert.criteria.ftm_catalogue import load_catalogue
 from hqcert.errors import InputError
@@ -269,3 +282,69 @@ def test_trim_removed(logs):
     assert record.info[name].trim == pytest.approx(0.0, abs=1e-9)
     mean = load_record(logs["dataflash"][0], [SIGNALS["dataflash"][0]])
     assert np.mean(mean.signals[name]) == pytest.approx(0.0, abs=1e-12)
+
+
+WELCH_SEGMENT = 2048  # samples of the plain Welch estimate (8.2 s at 250 Hz)
+
+
+@pytest.fixture(scope="module")
+def roll_record(tmp_path_factory):
+    return synthetic_roll_sweep_csv(tmp_path_factory.mktemp("csv") / "roll_sweep.csv")
+
+
+def test_noisy_roll_sweep_csv_agrees_with_plain_welch(roll_record, capsys):
+    """``hqcert identify`` of a synthetic noisy multirotor roll-rate sweep (vibration, gusts,
+    drift) against a plain Welch H1 estimate (``scipy.signal.csd / welch``, Hann segments of
+    8.2 s, half overlap, linear detrend) of the same record: within 1 dB and 5 deg wherever the
+    coherence of both estimates exceeds 0.9 (and above two Welch bins, the lowest frequency
+    Welch resolves; at the top of the sweep Welch's long segments lose coherence first).
+    The unexcited band above the sweep, where Welch's coherence is low too, is kept out of the
+    coherent band. The bandwidth is within 5 % of the exact one of the known roll dynamics (the
+    gusts and vibration of this record leave about 2 deg of phase scatter near ω_BW; the 2 %
+    test is the sweep-FTM one above)."""
+    argv = ["identify", str(roll_record), "--input", "stick", "--output", "p", "--integrate"]
+    assert main([*argv, "--band", "0.6", "80", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    omega = np.array(data["frequency_rad_s"])
+    gain_db, phase_deg = np.array(data["gain_db"]), np.array(data["phase_deg"])
+    coherence = np.array(data["coherence"])
+
+    frame = pd.read_csv(roll_record)
+    u, y = frame["stick [%]"].to_numpy(), np.radians(frame["p [deg/s]"].to_numpy())
+    options = {"fs": 250.0, "nperseg": WELCH_SEGMENT, "detrend": "linear"}
+    f_hz, p_uy = signal.csd(u, y, **options)
+    _, p_uu = signal.welch(u, **options)
+    _, welch_coherence = signal.coherence(u, y, **options)
+    w, h1 = 2 * np.pi * f_hz[1:], p_uy[1:] / p_uu[1:]
+    welch_gain_db = np.interp(omega, w, 20 * np.log10(np.abs(h1)))
+    welch_phase = np.interp(omega, w, np.degrees(np.unwrap(np.angle(h1))))
+    welch_phase -= 360.0 * np.round((welch_phase - phase_deg) / 360.0)
+
+    welch_coherence = np.interp(omega, w, welch_coherence[1:])
+    compared = (coherence > 0.9) & (welch_coherence > 0.9) & (omega >= 2 * w[0])
+    assert np.count_nonzero(compared) >= 100
+    assert np.max(np.abs(gain_db - welch_gain_db)[compared]) <= 1.0
+    assert np.max(np.abs(phase_deg - welch_phase)[compared]) <= 5.0
+
+    low, high = data["coherent_band_rad_s"]
+    assert high < SWEEP_BAND_RAD_S[1]
+    above = omega > high
+    assert np.count_nonzero(above) > 20
+    assert np.all(welch_coherence[above] < 0.6)
+
+    roll = control.tf(
+        [ROLL_GAIN * math.radians(1.0) * ROLL_OMEGA_N**2],
+        [1.0, 2 * ROLL_ZETA * ROLL_OMEGA_N, ROLL_OMEGA_N**2],
+    )
+    exact = bandwidth(roll, delay_s=ROLL_DELAY_S, integrate=True, band_rad_s=(low, high))
+    assert data["bandwidth"]["omega_bw_rad_s"] == pytest.approx(exact.omega_bw_rad_s, rel=0.05)
+    assert data["flags"] == []
+
+
+@pytest.mark.parametrize(
+    ("kind", "module"), [("ulog", "pyulog"), ("dataflash", "pymavlink.DFReader")]
+)
+def test_missing_reader_names_the_extra(logs, monkeypatch, kind, module):
+    monkeypatch.setitem(sys.modules, module, None)
+    with pytest.raises(InputError, match=r"pip install 'hqcert\[logs\]'"):
+        load_record(logs[kind][0], list(SIGNALS[kind]))
