@@ -260,6 +260,7 @@ def test_cruise_criteria_refuse_a_powered_trim(aircraft):
         judge_cruise_modes(aircraft, trim(aircraft, TrimCondition(speed_m_s=6.0)))
 
 
+@pytest.mark.slow
 def test_transition_plan_runs_and_judges_the_wing_borne_point_once(aircraft):
     from hqcert.assess.cruise import judge_cruise_modes
     from hqcert.assess.run import run_assessment
@@ -282,3 +283,18 @@ def test_transition_plan_runs_and_judges_the_wing_borne_point_once(aircraft):
         "14 m/s wing-borne",
     }
     assert results.mhqrm is not None
+    # the corridor of the plan, in results.json and in the report with its figure
+    corridor = results.to_dict()["corridor"]
+    assert [s["speed_m_s"] for s in corridor["speeds"]] == [0.0, 4.0, 8.0, 12.0, 14.0, 16.0]
+    at_12 = corridor["speeds"][3]
+    assert at_12["high_kind"] == "lift rotor below omega_min"
+    assert at_12["wing_borne_theta_deg"] == pytest.approx(wing_borne_theta(aircraft, 12.0))
+    from hqcert.report.write import render_html
+
+    html = render_html(results)
+    section = html[html.index('id="corridor"') :]
+    assert "<svg" in section[: section.index("<h2")] and "lift rotor below omega_min" in section
+
+
+def wing_borne_theta(aircraft, speed_m_s):
+    return trim(aircraft, TrimCondition(speed_m_s=speed_m_s, lift_rotors="stopped")).theta_deg

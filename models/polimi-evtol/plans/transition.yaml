@@ -43,3 +43,8 @@ settings:
   n_grid: 500
   pade_order: 3
   phase_delay_method: two_point
+# The transition corridor (hqcert.dynamics.corridor), tabled and plotted in the report
+corridor:
+  speeds_m_s: [0.0, 4.0, 8.0, 12.0, 14.0, 16.0]
+  pitch_grid_deg: [-7.5, -5.0, -2.5, 0.0, 2.5, 5.0, 7.5, 10.0]
+  resolution_deg: 1.0

@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.model.files import read_yaml, validate
@@ -245,6 +246,22 @@ class FidelityEntry(_Frozen):
         return self
 
 
+class CorridorSection(_Frozen):
+    """The transition corridor of the plan's aircraft (:func:`hqcert.dynamics.corridor.
+    transition_corridor`), computed, tabled and plotted in the report; it does not gate."""
+
+    speeds_m_s: list[Annotated[float, Field(ge=0.0, le=200.0)]] = Field(min_length=1)
+    pitch_grid_deg: list[Annotated[float, Field(ge=-45.0, le=45.0)]] = Field(min_length=1)
+    resolution_deg: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
+
+    @field_validator("pitch_grid_deg")
+    @classmethod
+    def _increasing(cls, value: list[float]) -> list[float]:
+        if any(b <= a for a, b in itertools.pairwise(value)):
+            raise ValueError("pitch_grid_deg must increase")
+        return value
+
+
 class Settings(_Frozen):
     """Numerical settings recorded with the results."""
 
@@ -273,6 +290,7 @@ class Plan(_Frozen):
     uncertainty_file: str | None = None
     failures: FailuresSection | None = None
     mhqrm: MhqrmSection | None = None
+    corridor: CorridorSection | None = None
     settings: Settings = Settings()
 
     @model_validator(mode="after")

@@ -195,6 +195,7 @@ class AssessmentResults:
     uncertainty: object | None = None
     mhqrm: object | None = None
     mhqrm_gate: bool = False
+    corridor: object | None = None
 
     @property
     def gated_failures(self) -> list[str]:
@@ -244,6 +245,7 @@ class AssessmentResults:
             "fidelity": [f.to_dict() for f in self.fidelity],
             "uncertainty": None if self.uncertainty is None else self.uncertainty.to_dict(),
             "mhqrm": None if self.mhqrm is None else self.mhqrm.to_dict(),
+            "corridor": None if self.corridor is None else self.corridor.to_dict(),
             "settings": self.settings,
             "provenance": self.provenance,
         }

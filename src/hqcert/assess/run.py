@@ -34,6 +34,7 @@ from hqcert.criteria.library import (
     load_criteria,
 )
 from hqcert.criteria.modes import axis_mode
+from hqcert.dynamics.corridor import Corridor, transition_corridor
 from hqcert.dynamics.failures import apply_failure, load_failures, mhqrm_failure_condition
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import trim
@@ -220,6 +221,16 @@ def run_assessment(
         uncertainty,
         matrix,
         plan.mhqrm is not None and plan.mhqrm.gate,
+        None if plan.corridor is None else _corridor(aircraft, plan.corridor),
+    )
+
+
+def _corridor(aircraft: Aircraft, section) -> Corridor:
+    return transition_corridor(
+        aircraft,
+        section.speeds_m_s,
+        pitch_grid_deg=section.pitch_grid_deg,
+        resolution_deg=section.resolution_deg,
     )
 
 

@@ -32,17 +32,33 @@ from hqcert.dynamics.vehicle import build_vehicle
 from hqcert.errors import AnalysisError, InputError
 from hqcert.model.load import Aircraft
 
+HOVER_REASON = "pitch attitude solved in hover (no range)"
+
 EDGE_KINDS = (
+    ("pitch solved in hover", re.escape(HOVER_REASON)),
     ("stall", r"stall"),
     ("pusher negative thrust", r"pusher \S+ would need negative thrust"),
-    ("pusher at omega_max", r"pusher \S+ needs .* beyond omega_max"),
+    ("pusher at omega_max", r"pusher \S+ (needs|at) \S+ rad/s,? beyond omega_max"),
     ("lift rotor below omega_min", r"below omega_min"),
-    ("lift rotor at omega_max", r"rotor \S+ needs .* beyond omega_max"),
+    ("lift rotor at omega_max", r"rotor \S+ (needs|at) \S+ rad/s,? beyond omega_max"),
     ("mixer saturates", r"mixer saturates"),
     ("outside a table", r"outside its table"),
     ("no trim found", r"solver did not converge"),
 )
 """Short names of the reasons an edge can have, with the pattern of the trim message."""
+
+
+def short_reason(reason: str | None) -> str | None:
+    """A trim failure without its speed prefix and the solver's own words: the limits the last
+    iterate reached when the solver stalled, otherwise the limit the solution violates."""
+    if reason is None:
+        return None
+    text = re.sub(r"^cannot trim (wing-borne )?at \S+ m/s: ", "", reason)
+    if "limits reached: " in text:
+        return "no converged trim; " + text.split("limits reached: ", 1)[1]
+    if "; " in text and text.startswith("solver did not converge"):
+        return "no converged trim; " + text.split(")", 1)[1].lstrip("; ")
+    return text
 
 
 def edge_kind(reason: str | None) -> str:
@@ -68,7 +84,7 @@ class CorridorSpeed:
         when none does (see ``low_reason``). In hover the single solved attitude.
     low_reason, high_reason : str or None
         Why the aircraft does not trim just below ``theta_min_deg`` / above ``theta_max_deg``;
-        None at the end of the searched pitch range (or in hover, where the pitch is solved).
+        None at the end of the searched pitch range; ``HOVER_REASON`` in hover (pitch solved).
     wing_borne_theta_deg : float or None
         Pitch attitude of the wing-borne trim (lift rotors stopped) [deg]; None when there is none.
     wing_borne_reason : str or None
@@ -84,17 +100,20 @@ class CorridorSpeed:
     wing_borne_reason: str | None
 
     def to_dict(self) -> dict:
-        """JSON-able dict, each reason with its short ``*_kind``."""
+        """JSON-able dict, each reason with its short ``*_kind`` and ``*_summary``."""
         return {
             "speed_m_s": self.speed_m_s,
             "theta_min_deg": self.theta_min_deg,
             "theta_max_deg": self.theta_max_deg,
             "low_reason": self.low_reason,
             "low_kind": edge_kind(self.low_reason),
+            "low_summary": short_reason(self.low_reason),
             "high_reason": self.high_reason,
             "high_kind": edge_kind(self.high_reason),
+            "high_summary": short_reason(self.high_reason),
             "wing_borne_theta_deg": self.wing_borne_theta_deg,
             "wing_borne_reason": self.wing_borne_reason,
+            "wing_borne_summary": short_reason(self.wing_borne_reason),
         }
 
 
@@ -135,17 +154,13 @@ class Corridor:
 
     def plot(self, path: str | Path | None = None, *, ax=None):
         """Pitch attitude versus airspeed: the powered-lift band with each edge marked by its
-        reason, and the wing-borne trims. Saves to ``path`` (PNG, SVG or PDF by suffix) when
-        given; returns the matplotlib figure."""
-        import matplotlib
-
+        reason, and the wing-borne trims. Draws on ``ax`` when given (else on a new figure),
+        saves to ``path`` (PNG, SVG or PDF by suffix) when given; returns the figure."""
         if ax is None:
-            matplotlib.use("Agg")
-            import matplotlib.pyplot as plt
+            from matplotlib.figure import Figure
 
-            fig, ax = plt.subplots(figsize=(8, 5))
-        else:
-            fig = ax.figure
+            ax = Figure(figsize=(8, 5)).subplots()
+        fig = ax.figure
         band = [s for s in self.speeds if s.theta_min_deg is not None]
         v = [s.speed_m_s for s in band]
         ax.fill_between(
@@ -156,7 +171,7 @@ class Corridor:
             alpha=0.25,
             label="trims, lift rotors powered",
         )
-        markers = dict(zip([k for k, _ in EDGE_KINDS], "v^s*DPXo", strict=True))
+        markers = dict(zip([k for k, _ in EDGE_KINDS], ".v^s*DPXo", strict=True))
         shown = set()
         for s in band:
             for theta, reason in (
@@ -164,7 +179,7 @@ class Corridor:
                 (s.theta_max_deg, s.high_reason),
             ):
                 kind = edge_kind(reason)
-                if kind == "end of the pitch range":
+                if kind in ("end of the pitch range", "pitch solved in hover"):
                     continue
                 ax.plot(
                     s.speed_m_s,
@@ -194,13 +209,9 @@ class Corridor:
         ax.set_ylabel("pitch attitude θ [deg] (level flight)")
         ax.set_title(f"{self.aircraft}: transition corridor")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
         if path is not None:
-            fig.savefig(
-                path,
-                bbox_inches="tight",
-                metadata={"Date": None} if str(path).endswith(".svg") else None,
-            )
+            fig.savefig(path, bbox_inches="tight")
         return fig
 
 
@@ -301,6 +312,7 @@ def _at_speed(aircraft, speed, grid, resolution, interference, altitude_m, stall
     if speed == 0.0:
         result, reason = _attempt(aircraft, make(None), np.inf)
         theta = None if result is None else result.theta_deg
+        reason = HOVER_REASON if reason is None else reason
         return CorridorSpeed(speed, theta, theta, reason, reason, None, wing_reason)
     outcomes = [_attempt(aircraft, make(t), stall) for t in grid]
     ok = [i for i, (r, _) in enumerate(outcomes) if r is not None]

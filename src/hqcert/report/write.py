@@ -21,6 +21,7 @@ from markupsafe import Markup
 
 from hqcert.assess.results import AssessmentResults, CheckResult
 from hqcert.formatting import format_number, format_quantity, unit_of
+from hqcert.report.corridor_figures import corridor_svg
 from hqcert.report.figures import (
     bode_svg,
     chart_svg,
@@ -211,6 +212,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
         mhqrm=data.get("mhqrm"),
         figures=figures,
         fidelity_figures=fidelity_figures,
+        corridor_figure=None if results.corridor is None else corridor_svg(results.corridor),
         mc=_monte_carlo_figures(results, data),
         fmt=_fmt,
         value_text=format_quantity,
