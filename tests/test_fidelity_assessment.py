@@ -154,6 +154,9 @@ def test_fidelity_cli_on_the_example(capsys):
     assert cards["pitch-step-6ms-without-interference"]["alignment"]["offset_s"] == pytest.approx(
         0.05, abs=0.005
     )
+    for card in cards.values():  # generated from the model: declared, shown, never sourced
+        assert (card["origin"], card["evidence"]) == ("synthetic", "synthetic")
+        assert "Not flight data" in card["origin_description"]
 
 
 def test_fidelity_cli_plan_without_fidelity_exits_2(capsys):

@@ -16,9 +16,11 @@ from hqcert.fidelity.reference_data import (
     UNITS,
     Alignment,
     ReferenceData,
+    ReferenceOrigin,
     align,
     load_reference,
     load_snapshots,
+    reference_origin,
 )
 
 DT_S = 0.01
@@ -408,3 +410,24 @@ def test_units_table_is_si():
     assert UNITS["kt"] == ("m/s", pytest.approx(0.514444, rel=1e-6))
     assert UNITS["ft/min"] == ("m/s", pytest.approx(0.00508))
     assert UNITS["%"] == ("%", 1.0)
+
+
+def test_origin_is_declared_in_the_snapshot_file_or_the_sidecar(tmp_path):
+    snapshot = tmp_path / "trim.yaml"
+    entry = {"condition": "hover", "values": {"theta": 1.0}, "units": {"theta": "deg"}}
+    snapshot.write_text(
+        yaml.safe_dump({"origin": "flight_test", "description": "flight 41", "snapshots": [entry]})
+    )
+    assert reference_origin(snapshot) == ReferenceOrigin("flight_test", "flight 41")
+    series = tmp_path / "run.csv"
+    series.write_text("time_s,q [deg/s]\n0,0\n0.1,0\n")
+    with pytest.raises(InputError, match=r"run.csv.yaml: origin: .*sidecar run.csv.yaml"):
+        reference_origin(series)
+    (tmp_path / "run.csv.yaml").write_text("origin: simulation\n")
+    with pytest.raises(InputError, match="declare their origin"):  # a description is required
+        reference_origin(series)
+    (tmp_path / "run.csv.yaml").write_text("origin: simulation\ndescription: CFD-coupled run\n")
+    assert reference_origin(series).origin == "simulation"
+    (tmp_path / "run.csv.yaml").write_text("origin: wind_tunnel\ndescription: x\n")
+    with pytest.raises(InputError, match="origin"):
+        reference_origin(series)

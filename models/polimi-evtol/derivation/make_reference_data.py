@@ -2,7 +2,10 @@
 
 The "flight test" stands in for real data: the reference vehicle flown *with* its rotor-wake
 interference tables, measured with sensor noise and a recording time offset. The fidelity
-example then checks the model *without* interference against it — the founding study's question.
+example then checks the model *without* interference against it — the question of *Aerodynamic
+Model Development and Fidelity Assessment for eVTOL Predicted Handling Qualities* (Politecnico di
+Milano). Every file declares ``origin: synthetic`` (the snapshot file at its top, the CSV files
+in their sidecars ``<file>.yaml``), so no report counts them as flight-test evidence.
 Deterministic (seeded); the committed files are exactly what this script writes.
 
 Run: ``python models/polimi-evtol/derivation/make_reference_data.py``.
@@ -27,6 +30,14 @@ SEED = 20261211
 SPEED_M_S = 6.0
 TIME_OFFSET_S = 0.05  # the recorder starts 50 ms late
 NOISE = {"q": 0.3, "theta": 0.05, "throttle": 0.2, "attitude": 0.05}  # 1-sigma, data units
+STAND_IN = (
+    "Synthetic stand-in for flight test, generated from the reference vehicle's own model with its"
+    " rotor-wake interference tables (derivation/make_reference_data.py): {what}. Not flight data."
+)
+
+
+def _origin(what: str) -> dict:
+    return {"origin": "synthetic", "description": STAND_IN.format(what=what)}
 
 
 def main() -> None:
@@ -44,7 +55,7 @@ def main() -> None:
         np.mean(point.rotor_throttle_pct) + rng.normal(0.0, NOISE["throttle"])
     )
     units = {k: "%" for k in values} | {"pitch_attitude": "deg", "bank_attitude": "deg"}
-    snapshot = {
+    snapshot = _origin("trim at 6 m/s with seeded sensor noise") | {
         "snapshots": [{"condition": f"{SPEED_M_S:g} m/s level", "values": values, "units": units}]
     }
     header = "# stand-in flight test: the model with interference, seeded sensor noise\n"
@@ -69,6 +80,8 @@ def main() -> None:
     np.savetxt(
         OUT / "pitch-step-6ms.csv", rows, delimiter=",", header=header, comments="", fmt="%.6f"
     )
+    sidecar = _origin("a 20 % pitch stick step at 6 m/s, seeded sensor noise, 50 ms record offset")
+    (OUT / "pitch-step-6ms.csv.yaml").write_text(yaml.safe_dump(sidecar, sort_keys=False))
 
     # pitch frequency response identified from simulated sweeps (hqcert.metrics.manoeuvres)
     linear = linearize_closed_loop(aircraft, point)
@@ -87,6 +100,10 @@ def main() -> None:
         comments="",
         header="omega_rad_s,gain_db,phase_deg,coherence",
         fmt="%.6f",
+    )
+    sidecar = _origin("the pitch frequency response identified from simulated sweeps at 6 m/s")
+    (OUT / "pitch-frequency-response-6ms.csv.yaml").write_text(
+        yaml.safe_dump(sidecar, sort_keys=False)
     )
 
 

@@ -111,7 +111,9 @@ settings:
   phase_delay_method: two_point
 # Model fidelity (CS-FSTD(H)): reference data standing in for flight test were generated from the
 # model WITH the rotor-wake interference tables (derivation/make_reference_data.py: sensor noise,
-# a 50 ms recording offset). The founding study's question: does the model WITHOUT interference
+# a 50 ms recording offset), declared `origin: synthetic` in every file, so no card counts as
+# flight-test evidence. The question of "Aerodynamic Model Development and Fidelity Assessment for
+# eVTOL Predicted Handling Qualities" (Politecnico di Milano): does the model WITHOUT interference
 # stay within the tolerances? Its trim misses the ±5 % collective band on rows 2 and 4 - a
 # finding, so that test is reported and does not gate; the same test on the model with
 # interference gates.

@@ -1,4 +1,8 @@
 # stand-in flight test: the model with interference, seeded sensor noise
+origin: synthetic
+description: 'Synthetic stand-in for flight test, generated from the reference vehicle''s
+  own model with its rotor-wake interference tables (derivation/make_reference_data.py):
+  trim at 6 m/s with seeded sensor noise. Not flight data.'
 snapshots:
 - condition: 6 m/s level
   values:

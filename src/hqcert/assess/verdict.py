@@ -6,7 +6,7 @@ The HTML report (``id="verdict"``), the top of the PDF, the command line and
 - the gate result (the exit code: gated checks, gated fidelity cards, gated MHQRM cells);
 - the MHQRM cells counted by status;
 - the non-gated checks that fall short of their required Level, each named with its reason;
-- the fidelity cards that fail;
+- the fidelity cards that fail, and those compared with synthetic reference data;
 - the share of the results that rest on provisional or illustrative boundaries or on
   synthetic reference data.
 """
@@ -54,6 +54,8 @@ class Verdict:
         Non-gated checks below their required Level or without a Level.
     failed_fidelity : tuple of Shortfall
         Fidelity cards that fail (gated or not).
+    synthetic_fidelity : tuple of str
+        Fidelity cards whose reference data are synthetic (generated from a model).
     reliance : dict of str to int
         Number of results (checks and fidelity cards) resting on ``provisional`` or
         ``illustrative`` boundaries or tolerances, or on ``synthetic`` reference data.
@@ -67,6 +69,7 @@ class Verdict:
     mhqrm_counts: dict[str, int] | None
     short_checks: tuple[Shortfall, ...]
     failed_fidelity: tuple[Shortfall, ...]
+    synthetic_fidelity: tuple[str, ...]
     reliance: dict[str, int]
     n_results: int
 
@@ -103,6 +106,11 @@ class Verdict:
                 + "; ".join(f"{s.id} ({s.reason})" for s in self.failed_fidelity)
                 + "."
             )
+        if self.synthetic_fidelity:
+            out.append(
+                f"{len(self.synthetic_fidelity)} fidelity card(s) compare with synthetic reference "
+                f"data, not flight test: {', '.join(self.synthetic_fidelity)}."
+            )
         reliance = [f"{n} on {word} inputs" for word, n in self.reliance.items() if n]
         if reliance:
             out.append(
@@ -123,6 +131,7 @@ class Verdict:
             "mhqrm_counts": self.mhqrm_counts,
             "short_checks": [s.to_dict() for s in self.short_checks],
             "failed_fidelity": [s.to_dict() for s in self.failed_fidelity],
+            "synthetic_fidelity": list(self.synthetic_fidelity),
             "reliance": dict(self.reliance),
             "n_results": self.n_results,
         }
@@ -139,10 +148,9 @@ def build_verdict(results) -> Verdict:
     failed = tuple(Shortfall(f.id, _fidelity_reason(f)) for f in fidelity if not f.passed)
     reliance = {"provisional": 0, "illustrative": 0, "synthetic": 0}
     for item in (*checks, *fidelity):
-        if getattr(item, "origin", None) == "synthetic":
-            reliance["synthetic"] += 1
-        elif item.status in reliance:
-            reliance[item.status] += 1
+        evidence = getattr(item, "evidence", item.status)  # a fidelity card: synthetic first
+        if evidence in reliance:
+            reliance[evidence] += 1
     matrix = results.mhqrm
     return Verdict(
         passed=results.passed,
@@ -151,6 +159,7 @@ def build_verdict(results) -> Verdict:
         mhqrm_counts=None if matrix is None else dict(matrix.counts),
         short_checks=short,
         failed_fidelity=failed,
+        synthetic_fidelity=tuple(f.id for f in fidelity if f.origin == "synthetic"),
         reliance=reliance,
         n_results=len(checks) + len(fidelity),
     )

@@ -13,7 +13,7 @@ full scale 100 %); torque is read as the mean rotor throttle (% of maximum speed
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +22,12 @@ from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimResult, trim
 from hqcert.errors import InputError
 from hqcert.fidelity.bands import band, compare_snapshot, compare_time_history
-from hqcert.fidelity.reference_data import align, load_reference, load_snapshots
+from hqcert.fidelity.reference_data import (
+    align,
+    load_reference,
+    load_snapshots,
+    reference_origin,
+)
 from hqcert.fidelity.tolerances import FstdTest
 from hqcert.ftm.signals import step
 from hqcert.model.load import Aircraft
@@ -99,7 +104,12 @@ class FidelityCheck:
 
 @dataclass(frozen=True)
 class FidelityResult:
-    """A CS-FSTD(H) test card."""
+    """A CS-FSTD(H) test card.
+
+    ``status`` is the status of the tolerances; ``origin`` and ``origin_description`` say where
+    the reference data come from (:func:`~hqcert.fidelity.reference_data.reference_origin`): a
+    card on ``synthetic`` data is never sourced evidence (``evidence`` says so).
+    """
 
     id: str
     test_id: str
@@ -112,10 +122,18 @@ class FidelityResult:
     checks: tuple[FidelityCheck, ...]
     alignment: dict | None
     reference_file: str
+    origin: str | None = None
+    origin_description: str | None = None
 
     @property
     def passed(self) -> bool:
         return all(c.passed for c in self.checks)
+
+    @property
+    def evidence(self) -> str:
+        """What the card is as evidence: ``synthetic`` on synthetic reference data, otherwise
+        the status of its tolerances."""
+        return "synthetic" if self.origin == "synthetic" else self.status
 
     @property
     def worst(self) -> FidelityCheck:
@@ -125,10 +143,11 @@ class FidelityResult:
         verdict = "PASS" if self.passed else "FAIL"
         gate = "" if self.gate else " (not gated)"
         w = self.worst
+        origin = "" if self.origin is None else f" [{self.origin} reference]"
         return (
             f"{verdict}{gate} fidelity {self.id} ({self.test_id} {self.test_name}, "
             f"{self.model_configuration}): worst {w.signal} {w.worst_excursion:+.3g} {w.unit}"
-            f" against ±{w.band:.3g} ({100 * w.worst_ratio:.0f} % of the band)"
+            f" against ±{w.band:.3g} ({100 * w.worst_ratio:.0f} % of the band){origin}"
         )
 
     def to_dict(self) -> dict:
@@ -143,6 +162,9 @@ class FidelityResult:
             "gate": self.gate,
             "passed": self.passed,
             "reference": self.reference_file,
+            "origin": self.origin,
+            "origin_description": self.origin_description,
+            "evidence": self.evidence,
             "checks": [c.to_dict() for c in self.checks],
             "alignment": self.alignment,
         }
@@ -367,7 +389,10 @@ def run_fidelity(
     result = trim(aircraft, trim_condition)
     configuration = f"model with interference {'on' if result.interference else 'off'}"
     reference_path = (plan_folder / spec.reference).resolve()
+    origin = reference_origin(reference_path)
     if spec.kind == "frequency_response":
-        return frequency_test(spec, aircraft, result, reference_path, configuration)
-    runner = snapshot_test if spec.kind == "snapshot" else time_history_test
-    return runner(spec, test, aircraft, result, reference_path, configuration)
+        card = frequency_test(spec, aircraft, result, reference_path, configuration)
+    else:
+        runner = snapshot_test if spec.kind == "snapshot" else time_history_test
+        card = runner(spec, test, aircraft, result, reference_path, configuration)
+    return replace(card, origin=origin.origin, origin_description=origin.description)

@@ -11,6 +11,15 @@ with ``.yaml`` appended (``run.csv.yaml``, ``run.mat.yaml``)::
     mapping: {pitch: theta, v_z: h_dot_m_s}      # data name -> model signal name
     time_offset_s: 0.0                           # added to the file's time [s]
     notes: free text
+    origin: flight_test                          # flight_test | simulation | synthetic
+    description: prototype 2, flight 41, pitch step at 6 m/s
+
+Origin
+------
+Every reference-data set used as evidence declares where it comes from (:func:`reference_origin`):
+``origin`` (``flight_test``, ``simulation`` or ``synthetic``) with a free-text ``description``,
+at the top of a snapshot file or in the sidecar of a time history or frequency response. Data
+generated from the model under test are ``synthetic`` and never count as sourced evidence.
 
 A unit given in both places must agree. Blank rows at the end of a CSV file are ignored; any
 other empty, NaN, infinite or non-numeric value is refused, naming the signal and the row (data
@@ -46,6 +55,7 @@ import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 import pandas as pd
@@ -82,9 +92,14 @@ _HEADER = re.compile(r"^(?P<name>.*?)\s*\[\s*(?P<unit>[^\]]*?)\s*\]$")
 _GRID_RTOL = 1e-9
 
 
+Origin = Literal["flight_test", "simulation", "synthetic"]
+
+
 class _Sidecar(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
+    origin: Origin | None = None
+    description: str | None = None
     units: dict[str, str] = Field(default_factory=dict)
     mapping: dict[str, str] = Field(default_factory=dict)
     time_offset_s: FiniteFloat = 0.0
@@ -102,8 +117,57 @@ class _SnapshotEntry(BaseModel):
 class _SnapshotFile(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
+    origin: Origin | None = None
+    description: str | None = None
     mapping: dict[str, str] = Field(default_factory=dict)
     snapshots: list[_SnapshotEntry] = Field(min_length=1)
+
+
+@dataclass(frozen=True)
+class ReferenceOrigin:
+    """Where a reference-data set comes from.
+
+    Attributes
+    ----------
+    origin : {"flight_test", "simulation", "synthetic"}
+        ``synthetic``: generated from the model under test (or a variant of it); never sourced
+        evidence.
+    description : str
+        Free text: aircraft, flight, instrumentation, or how the data were generated.
+    """
+
+    origin: str
+    description: str
+
+
+def reference_origin(path: str | Path) -> ReferenceOrigin:
+    """The declared origin of a reference-data set (see the module text).
+
+    Parameters
+    ----------
+    path : path-like
+        A snapshot ``.yaml`` file (``origin`` and ``description`` at its top), or a time-history
+        or frequency-response file whose sidecar ``<file>.yaml`` declares them.
+
+    Raises
+    ------
+    InputError
+        When the origin or its description is not declared, naming the file to add them to.
+    """
+    file = Path(path)
+    snapshot = file.suffix in (".yaml", ".yml")
+    declared = file if snapshot else Path(f"{file}.yaml")
+    schema = _SnapshotFile if snapshot else _Sidecar
+    data = validate(schema, read_yaml(declared), file=declared) if declared.is_file() else None
+    if data is None or data.origin is None or not (data.description or "").strip():
+        raise InputError(
+            "reference data must declare their origin: add 'origin: flight_test | simulation |"
+            " synthetic' and a 'description'"
+            + ("" if snapshot else f" to the sidecar {declared.name}"),
+            file=declared,
+            field="origin",
+        )
+    return ReferenceOrigin(data.origin, data.description.strip())
 
 
 @dataclass(frozen=True)
