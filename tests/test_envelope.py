@@ -298,3 +298,27 @@ def test_transition_plan_runs_and_judges_the_wing_borne_point_once(aircraft):
 
 def wing_borne_theta(aircraft, speed_m_s):
     return trim(aircraft, TrimCondition(speed_m_s=speed_m_s, lift_rotors="stopped")).theta_deg
+
+
+def test_wing_roll_damping_gives_the_one_degree_of_freedom_roll_mode(model_copy):
+    """With strip-theory roll damping of the wing (Clp = -a/6 for a rectangular wing) the
+    wing-borne roll subsidence is judged, its time constant near the single-degree-of-freedom
+    value Ixx / (-L_p), L_p = 1/4 rho V S b^2 Clp."""
+    import yaml
+
+    from hqcert.assess.cruise import judge_cruise_modes
+    from hqcert.model.load import load_model
+
+    path = model_copy / "aircraft.yaml"
+    data = yaml.safe_load(path.read_text())
+    lift_slope_per_rad = 0.084 * 180 / np.pi  # the wing table's slope
+    clp = -lift_slope_per_rad / 6
+    data["surfaces"][0]["dynamic"] = {"croll_p_per_rad": clp}
+    path.write_text(yaml.safe_dump(data))
+    damped = load_model(model_copy)
+    result = trim(damped, TrimCondition(speed_m_s=14.0, lift_rotors="stopped"))
+    judged = {r.mode: r for r in judge_cruise_modes(damped, result).results}
+    roll = judged["roll_subsidence"]
+    assert roll.level.level is not None
+    l_p = 0.25 * 1.225 * 14.0 * 0.78 * 3.0**2 * clp
+    assert roll.quantities["tau_r_s"] == pytest.approx(0.807 / -l_p, rel=0.15)

@@ -61,6 +61,8 @@ class SurfaceData:
     cm: np.ndarray
     cl_q_per_rad: float
     cm_q_per_rad: float
+    croll_p_per_rad: float
+    cn_r_per_rad: float
     cy_beta_per_rad: float
     croll_beta_per_rad: float
     cn_beta_per_rad: float
@@ -342,6 +344,11 @@ def _pusher_table(aircraft: Aircraft, kind) -> tuple[np.ndarray, np.ndarray, np.
 
 
 def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray, controls) -> SurfaceData:
+    if spec.dynamic.cl_alphadot_per_rad or spec.dynamic.cm_alphadot_per_rad:
+        raise InputError(
+            f"surfaces: {spec.name}: alpha-dot derivatives are not modelled by the flight model; "
+            "leave cl_alphadot_per_rad and cm_alphadot_per_rad at 0"
+        )
     on_surface = [spec.name in c.surfaces for c in controls]
     return SurfaceData(
         name=spec.name,
@@ -357,6 +364,8 @@ def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray, controls) -> Su
         cm=table["cm"],
         cl_q_per_rad=spec.dynamic.cl_q_per_rad,
         cm_q_per_rad=spec.dynamic.cm_q_per_rad,
+        croll_p_per_rad=spec.dynamic.croll_p_per_rad,
+        cn_r_per_rad=spec.dynamic.cn_r_per_rad,
         cy_beta_per_rad=spec.lateral.cy_beta_per_rad,
         croll_beta_per_rad=spec.lateral.croll_beta_per_rad,
         cn_beta_per_rad=spec.lateral.cn_beta_per_rad,
@@ -553,6 +562,10 @@ def surface_loads(
             m[:, 0] += s.croll_beta_per_rad * moment_base * s.span_m
             m[:, 0] += qbar_s * s.span_m * (deflection @ s.aileron_croll_per_rad)
             m[:, 2] += s.cn_beta_per_rad * moment_base * s.span_m
+            # roll and yaw damping, 1/4 rho V S b^2 C_p p (and C_r r): no division by V
+            rate_base = 0.25 * rho * speed * s.area_m2 * s.span_m**2
+            m[:, 0] += rate_base * s.croll_p_per_rad * rates[:, 0]
+            m[:, 2] += rate_base * s.cn_r_per_rad * rates[:, 2]
         force += f
         moment += m + _cross(np.broadcast_to(s.position_m, f.shape), f)
     return force, moment

@@ -192,7 +192,11 @@ class RotorInstance(Frozen):
 
 
 class DynamicDerivatives(Frozen):
-    """Rate derivatives per radian of non-dimensional rate q c/(2V), p b/(2V), r b/(2V)."""
+    """Rate derivatives per radian of non-dimensional rate q c/(2V), p b/(2V), r b/(2V).
+
+    The flight model applies ``cl_q``, ``cm_q`` (pitch rate), ``croll_p`` (roll damping) and
+    ``cn_r`` (yaw damping) of horizontal surfaces; α-dot derivatives are not modelled and must
+    be 0. Rates also act through each surface's position (local velocity ω × r)."""
 
     cl_q_per_rad: FiniteFloat = 0.0
     cm_q_per_rad: FiniteFloat = 0.0
