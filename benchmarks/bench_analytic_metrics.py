@@ -20,9 +20,10 @@ import warnings
 import control
 import numpy as np
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
-from hqcert.metrics.analytic import ATTITUDE_AXES, analytic_metrics
+from hqcert.metrics.analytic import analytic_metrics
 from hqcert.metrics.time_domain import heave_fit
 from hqcert.model.load import load_model
 from hqcert.resources import data_dir

@@ -35,10 +35,10 @@ from concurrent.futures import ProcessPoolExecutor
 import control
 import numpy as np
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.criteria.modes import axis_mode
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
-from hqcert.metrics.analytic import ATTITUDE_AXES
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics
 from hqcert.metrics.modes import modes

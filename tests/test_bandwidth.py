@@ -345,3 +345,40 @@ def test_invalid_systems_and_options_raise():
         bandwidth(lambda w: np.zeros_like(w, dtype=complex))
     with pytest.raises(InputError, match="increase n_grid"):
         bandwidth(delay_over_s(1.0, 5.0), n_grid=100)
+
+
+def _random_attitude_response(rng):
+    """A random stable rational attitude response with an exact delay (rate or ACAH shape)."""
+    poles = -rng.uniform(0.5, 20.0, size=rng.integers(1, 4))
+    wn, zeta = rng.uniform(2.0, 15.0), rng.uniform(0.2, 0.9)
+    den = np.polymul(np.poly(poles), [1.0, 2 * zeta * wn, wn**2])
+    num = [rng.uniform(0.5, 5.0) * np.prod(-poles) * wn**2]
+    acah = bool(rng.integers(2))
+    if not acah:
+        den = np.polymul(den, [1.0, 0.0])
+    return control.tf(num, den), float(rng.uniform(0.0, 0.15)), "acah" if acah else "rate"
+
+
+@pytest.mark.parametrize("method", ["two_point", "fit"])
+def test_engine_equals_the_scalar_root_finding_oracle(method):
+    """The batched engine (one sample) against per-crossing brentq: 40 random responses."""
+    from oracle_bandwidth import oracle_bandwidth
+
+    rng = np.random.default_rng(13)
+    for _ in range(40):
+        system, delay_s, kind = _random_attitude_response(rng)
+
+        def response(omega, system=system, delay_s=delay_s):
+            return np.asarray(system(1j * omega)).reshape(omega.shape) * np.exp(
+                -1j * omega * delay_s
+            )
+
+        got = bandwidth(
+            system, response_type=kind, delay_s=delay_s, n_grid=400, phase_delay_method=method
+        )
+        expected = oracle_bandwidth(response, kind, n_grid=400, phase_delay_method=method)
+        for key, value in expected.items():
+            if isinstance(value, float):
+                assert getattr(got, key) == pytest.approx(value, rel=1e-10), (key, system)
+            else:
+                assert getattr(got, key) == value, (key, system)

@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.criteria.modes import axis_mode
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
-from hqcert.metrics.analytic import ATTITUDE_AXES, heave_from_linear, step_response
+from hqcert.metrics.analytic import heave_from_linear, step_response
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics
 from hqcert.metrics.modes import modes
@@ -70,7 +71,9 @@ def _case(aircraft, speed_m_s: float, seed: int):
     model = linearize_closed_loop(aircraft, trim(aircraft, TrimCondition(speed_m_s=speed_m_s)))
     batch = _perturbed(model, N_SAMPLES, seed)
     tracked = _tracked(model)
-    result = batch_analytic_metrics(batch, RESPONSE_TYPES, tracked_modes=tracked)
+    result = batch_analytic_metrics(
+        batch, RESPONSE_TYPES, band_rad_s=(0.1, 300.0), tracked_modes=tracked
+    )
     return batch, tracked, result
 
 
@@ -105,7 +108,9 @@ def test_bandwidth_matches_single_function(case, request):
             )
             for key in BANDWIDTH_KEYS:
                 got = result.values[f"{axis}.{key}"][i]
-                assert _close(got, getattr(single, key)), (case, i, axis, key, got, single)
+                # the same engine; the batch's channel model also serves the other axes and the
+                # heave fit, whose reduction changes the last digits only
+                assert _close(got, getattr(single, key), 1e-10), (case, i, axis, key, got, single)
             assert result.values[f"{axis}.limited_by"][i] == (single.limited_by or "")
             assert result.values[f"{axis}.pio_susceptible"][i] == single.pio_susceptible
 
@@ -161,7 +166,10 @@ def test_single_sample_batch_equals_single_functions(aircraft):
     model = linearize_closed_loop(aircraft, trim(aircraft, TrimCondition()))
     tracked = _tracked(model)
     result = batch_analytic_metrics(
-        LinearModelBatch.from_model(model, 1), RESPONSE_TYPES, tracked_modes=tracked
+        LinearModelBatch.from_model(model, 1),
+        RESPONSE_TYPES,
+        band_rad_s=(0.1, 300.0),
+        tracked_modes=tracked,
     )
     assert result.n_samples == 1
     for axis, (output, pilot) in ATTITUDE_AXES.items():
@@ -235,7 +243,9 @@ def test_delayed_integrator_closed_form():
 def test_unusable_grid_is_nan_with_reason():
     """Where ``bandwidth`` raises (phase steps above 90 deg on the grid), the batch says why."""
     taus = np.array([0.1, 0.3])
-    result = batch_analytic_metrics(_delay_integrator_batch(2.0, taus), {"pitch": "rate"})
+    result = batch_analytic_metrics(
+        _delay_integrator_batch(2.0, taus), {"pitch": "rate"}, band_rad_s=(0.1, 300.0)
+    )
     with pytest.raises(InputError, match="increase n_grid"):
         bandwidth(
             _delay_integrator_batch(2.0, taus).model(1).siso_response("theta", "d_lon"),
@@ -387,7 +397,9 @@ def test_heave_path_outside_the_loop_uses_the_matrix_exponential():
 def test_batch_size_independence(hover):
     batch, tracked, whole = hover
     parts = [
-        batch_analytic_metrics(batch[a:b], RESPONSE_TYPES, tracked_modes=tracked)
+        batch_analytic_metrics(
+            batch[a:b], RESPONSE_TYPES, band_rad_s=(0.1, 300.0), tracked_modes=tracked
+        )
         for a, b in ((0, 7), (7, 31), (31, batch.n_samples))
     ]
     joined = BatchMetrics.concat(parts)

@@ -2,6 +2,7 @@
 
 import json
 import math
+import shutil
 from pathlib import Path
 from xml.etree import ElementTree
 
@@ -9,6 +10,7 @@ import pytest
 import yaml
 
 from hqcert.cli.main import main
+from hqcert.resources import data_dir
 
 FAST_PLAN = Path(__file__).resolve().parent / "data" / "plan-fast.yaml"
 
@@ -187,6 +189,53 @@ def test_bandwidth_cli_linear_file_integrating_a_rate(tmp_path, capsys):
     out = json.loads(capsys.readouterr().out)
     w = out["omega_bw_phase_rad_s"]  # -90 - atan(w/2) - w*0.05 (deg) = -135
     assert math.degrees(math.atan(w / 2) + 0.05 * w) == pytest.approx(45.0, abs=1e-8)
+
+
+def test_bandwidth_cli_of_an_unstable_system_is_null_with_the_reason(tmp_path, capsys):
+    # 1/(s - 1) has phase bandwidth 1 rad/s by the formula, but it diverges: no numbers
+    assert main(["bandwidth", "--num", "1", "--den", "1 -1", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert [out[k] for k in ("omega_bw_rad_s", "omega_180_rad_s", "tau_p_s")] == [None] * 3
+    assert out["reason"].startswith("closed loop unstable") and "λ = 1+0j" in out["reason"]
+    # a linear-model file whose rate loop diverges (q' = 0.5 q + d_lon), integrated to attitude
+    model = {
+        "name": "diverging",
+        "states": [{"name": "q", "unit": "rad/s"}],
+        "inputs": [{"name": "d_lon", "unit": "%"}],
+        "A": [[0.5]],
+        "B": [[1.0]],
+    }
+    path = tmp_path / "diverging.yaml"
+    path.write_text(yaml.safe_dump(model))
+    args = ["bandwidth", str(path), "--input", "d_lon", "--output", "q", "--integrate", "--json"]
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["omega_bw_phase_rad_s"] is None and "λ = 0.5+0j" in out["reason"]
+
+
+@pytest.mark.slow
+def test_bandwidth_cli_of_an_aircraft_reads_the_response_type_of_its_control_law(tmp_path, capsys):
+    aircraft = data_dir("models") / "polimi-evtol"
+    channel = ["--input", "d_lon", "--output", "theta", "--json"]
+    assert main(["bandwidth", str(aircraft), *channel]) == 0
+    default = json.loads(capsys.readouterr().out)
+    assert main(["bandwidth", str(aircraft), *channel, "--response-type", "rate"]) == 0
+    rate = json.loads(capsys.readouterr().out)
+    # the reference vehicle's pitch law is ACAH: the phase bandwidth, as in the assessment
+    assert default["response_type"] == "acah" and rate["response_type"] == "rate"
+    assert default["omega_bw_rad_s"] == default["omega_bw_phase_rad_s"]
+    assert rate["omega_bw_rad_s"] == rate["omega_bw_gain_rad_s"] < default["omega_bw_rad_s"]
+    # the same aircraft with a 0.16 s computation delay diverges at hover
+    copy = tmp_path / "slow-computer"
+    shutil.copytree(aircraft, copy)
+    spec = copy / "aircraft.yaml"
+    text = spec.read_text()
+    assert "computation_delay_s: 0.010" in text
+    spec.write_text(text.replace("computation_delay_s: 0.010", "computation_delay_s: 0.160"))
+    assert main(["bandwidth", str(copy), *channel]) == 0
+    slow = json.loads(capsys.readouterr().out)
+    assert slow["omega_bw_rad_s"] is None and slow["tau_p_s"] is None
+    assert slow["reason"].startswith("closed loop unstable")
 
 
 @pytest.mark.parametrize(

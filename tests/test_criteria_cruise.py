@@ -693,7 +693,7 @@ def test_mid_term_modes_by_axis():
     assert roll.quantities["zeta"] == pytest.approx(0.4)
     yaw = classify.mid_term(hover, "yaw")
     assert yaw.mode is None
-    assert yaw.reason == "no oscillatory mode dominated by r, psi"
+    assert yaw.reason == "no oscillatory mode dominated by psi, r"
     with pytest.raises(ValueError, match="axis"):
         classify.mid_term(hover, "heave")
 
@@ -703,7 +703,7 @@ def test_axis_mode_gives_the_mode_and_its_selection():
     mode, selection = classify.axis_mode(hover, "pitch")
     assert mode == classify.mid_term(hover, "pitch").mode
     assert selection == "least damped of 2 oscillatory mode(s) dominated by theta, q"
-    assert classify.axis_mode(hover, "yaw") == (None, "no oscillatory mode dominated by r, psi")
+    assert classify.axis_mode(hover, "yaw") == (None, "no oscillatory mode dominated by psi, r")
 
 
 def test_mid_term_damping_applies_to_every_candidate():

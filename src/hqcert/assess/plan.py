@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.model.files import read_yaml, validate
 from hqcert.uncertainty.spec import UncertaintySpec, load_uncertainty
@@ -77,7 +78,7 @@ class BandwidthCheck(_Check):
     metric: Literal["bandwidth"]
     axis: Literal["pitch", "roll", "yaw"]
     source: Literal["analytic", "identified"] = "analytic"
-    band_rad_s: tuple[float, float] = (0.1, 100.0)
+    band_rad_s: tuple[float, float] = DEFAULT_BAND_RAD_S
 
 
 class QuicknessCheck(_Check):

@@ -25,6 +25,7 @@ from hqcert.assess.results import (
     limits_data,
 )
 from hqcert.assess.uncertainty import RunOptions, apply_overrides, run_uncertainty, with_probability
+from hqcert.axes import ATTITUDE_AXES, AXES, response_type
 from hqcert.criteria.library import (
     CriteriaLibrary,
     Criterion,
@@ -48,15 +49,6 @@ from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
 from hqcert.mhqrm.matrix import MHQRM_FILE
 from hqcert.model.load import Aircraft, load_model
 from hqcert.resources import data_dir
-
-# attitude output and pilot input of each axis
-AXIS_SIGNALS = {"pitch": ("theta", "d_lon"), "roll": ("phi", "d_lat"), "yaw": ("psi", "d_ped")}
-
-
-def response_type(aircraft: Aircraft, axis: str) -> str:
-    """ADS-33 response type of an axis from its control law: ``"acah"`` or ``"rate"``."""
-    law = getattr(aircraft.spec.control_laws, axis)
-    return "acah" if law.type == "acah" else "rate"
 
 
 def unstable_reason(condition_modes: tuple[Mode, ...]) -> str | None:
@@ -90,11 +82,11 @@ class ConditionEvidence:
         self.unstable = unstable_reason(self.modes)
 
     def analytic_bandwidth(self, axis: str, band_rad_s) -> BandwidthResult:
-        output, pilot_input = AXIS_SIGNALS[axis]
+        output, pilot_input = ATTITUDE_AXES[axis]
         settings = self.plan.settings
         return bandwidth(
             self.linear.siso_response(output, pilot_input),
-            response_type=response_type(self.aircraft, axis),
+            response_type=response_type(self.aircraft.spec.control_laws, axis),
             band_rad_s=tuple(band_rad_s),
             n_grid=settings.n_grid,
             phase_delay_method=settings.phase_delay_method,
@@ -449,12 +441,9 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
     return _verdict(check, criterion, level, values, detail, points, reason, analytic, identified)
 
 
-AXIS_STATES = {"pitch": ("theta", "q"), "roll": ("phi", "p"), "yaw": ("r", "psi")}
-
-
 def _subsidence(all_modes: tuple[Mode, ...], axis: str, why: str) -> tuple[Mode | None, str]:
     """Without an oscillatory mode on the axis, its dominant stable real mode (ζ = 1)."""
-    states = AXIS_STATES[axis]
+    states = AXES[axis].states
     real = [
         (sum(p for s, p in m.dominant_states if s in states), m)
         for m in all_modes

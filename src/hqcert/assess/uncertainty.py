@@ -23,12 +23,12 @@ import numpy as np
 import pandas as pd
 import pydantic
 
+from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, response_type
 from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
 from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
 from hqcert.levels import LEVEL_UNDEFINED
-from hqcert.metrics.analytic import ATTITUDE_AXES
 from hqcert.model.files import validation_error_to_input_error
 from hqcert.statistics import level_probabilities, rank_correlations, summary
 from hqcert.uncertainty import montecarlo
@@ -171,7 +171,7 @@ def run_uncertainty(
             design.distributions,
             joint_values=design.values[:INTERACTION_SAMPLES],
         )
-        bands = [c.band_rad_s for c in checks if c.metric == "bandwidth"] or [(0.1, 100.0)]
+        bands = [c.band_rad_s for c in checks if c.metric == "bandwidth"] or [DEFAULT_BAND_RAD_S]
         study = montecarlo.LinearStudy(
             parametric,
             tuple(sorted(_response_types(aircraft).items())),
@@ -405,7 +405,7 @@ def _linear(check) -> bool:
 
 def _response_types(aircraft) -> dict[str, str]:
     laws = aircraft.spec.control_laws
-    return {axis: getattr(laws, axis).type for axis in ATTITUDE_AXES}
+    return {axis: response_type(laws, axis) for axis in ATTITUDE_AXES}
 
 
 def _columns(check, tracked: dict[str, int]) -> dict[str, str] | str:

@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 from hqcert import __version__
+from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.cli import options
 from hqcert.errors import AnalysisError, InputError, token
 from hqcert.validation import PADE_ORDER_RANGE, SAMPLE_COUNT_RANGE
@@ -192,7 +193,17 @@ def build_parser() -> argparse.ArgumentParser:
     bw.add_argument("--num", type=_numbers, help="numerator coefficients, highest power first")
     bw.add_argument("--den", type=_numbers, help="denominator coefficients, highest power first")
     bw.add_argument("--delay", type=options.non_negative, default=0.0, help="pure time delay [s]")
-    bw.add_argument("--response-type", choices=["rate", "acah"], default="rate")
+    bw.add_argument(
+        "--response-type",
+        choices=["rate", "acah"],
+        help="default: an aircraft's attitude channel takes its control law's type, else rate",
+    )
+    bw.add_argument(
+        "--pade-order",
+        type=options.integer(*PADE_ORDER_RANGE),
+        default=3,
+        help="Padé order of the delays in the stability check",
+    )
     bw.add_argument("--input", help="input name (with a model file)")
     bw.add_argument("--output", help="output name (with a model file)")
     bw.add_argument(
@@ -205,7 +216,7 @@ def build_parser() -> argparse.ArgumentParser:
         type=options.positive,
         nargs=2,
         metavar=("LO", "HI"),
-        default=(0.1, 100.0),
+        default=DEFAULT_BAND_RAD_S,
         help="search band [rad/s]",
     )
     bw.add_argument("--phase-delay-method", choices=["two_point", "fit"], default="two_point")
@@ -424,6 +435,11 @@ def _cmd_schema(args) -> int:
 
 def _load_linear_or_aircraft(path: str):
     """A linear-model file as is; an aircraft model as its closed-loop hover linear model."""
+    return _load_model(path)[0]
+
+
+def _load_model(path: str):
+    """The linear model of a file and the aircraft (None for a linear-model file)."""
     from hqcert.dynamics.linearize import linearize_closed_loop
     from hqcert.dynamics.trim import TrimCondition, trim
     from hqcert.model.files import read_yaml
@@ -437,8 +453,8 @@ def _load_linear_or_aircraft(path: str):
         and "lift_rotors" in data
     ):
         aircraft = load_model(file)
-        return linearize_closed_loop(aircraft, trim(aircraft, TrimCondition()))
-    return load_linear(file)
+        return linearize_closed_loop(aircraft, trim(aircraft, TrimCondition())), aircraft
+    return load_linear(file), None
 
 
 def _cmd_modes(args) -> int:
@@ -455,25 +471,35 @@ def _cmd_modes(args) -> int:
 def _cmd_bandwidth(args) -> int:
     import control
 
-    from hqcert.metrics.bandwidth import bandwidth
+    from hqcert.axes import axis_of_channel, response_type
+    from hqcert.metrics.analytic import closed_loop_bandwidth
+    from hqcert.metrics.stability import closed_loop_poles
 
     if not args.band[0] < args.band[1]:
         raise InputError(f"--band LO HI needs LO < HI, got {args.band[0]:g} {args.band[1]:g}")
+    kind = args.response_type
     if args.file is not None:
         if args.num is not None or args.den is not None:
             raise InputError("give either a model file or --num/--den, not both")
         if not (args.input and args.output):
             raise InputError("a model file needs --input and --output")
-        response = _load_linear_or_aircraft(args.file).siso_response(args.output, args.input)
+        linear, aircraft = _load_model(args.file)
+        response = linear.siso_response(args.output, args.input)
+        poles = closed_loop_poles(linear, args.pade_order)
+        axis = axis_of_channel(args.output, args.input)
+        if kind is None and aircraft is not None and axis is not None and not args.integrate:
+            kind = response_type(aircraft.spec.control_laws, axis)
     else:
         if args.num is None or args.den is None:
             raise InputError("give --num and --den (or a model file with --input/--output)")
         if not any(args.den):
             raise InputError("--den must have a non-zero coefficient")
         response = control.tf(args.num, args.den)
-    result = bandwidth(
+        poles = control.poles(response)
+    result = closed_loop_bandwidth(
         response,
-        response_type=args.response_type,
+        poles,
+        response_type=kind or "rate",
         delay_s=args.delay,
         integrate=args.integrate,
         band_rad_s=tuple(args.band),

@@ -39,6 +39,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
+from hqcert.axes import AXES
 from hqcert.metrics.modes import Mode
 
 QUANTITIES = ("zeta", "omega_n_rad_s", "zeta_omega_n_rad_s", "t_double_s", "tau_r_s")
@@ -58,9 +59,7 @@ _FIXED_WING: dict[str, _Kind] = {
     "spiral": _Kind(("phi", "r"), oscillatory=False),
 }
 _HOVER: dict[str, _Kind] = {
-    "pitch": _Kind(("theta", "q"), oscillatory=True),
-    "roll": _Kind(("phi", "p"), oscillatory=True),
-    "yaw": _Kind(("r", "psi"), oscillatory=True),
+    name: _Kind(axis.states, oscillatory=True) for name, axis in AXES.items()
 }
 
 

@@ -42,6 +42,8 @@ RIGID_STATES = (
     ("z_d", "m"),
 )
 N_RIGID = len(RIGID_STATES)
+#: Rigid-body state name → its index in the state vector.
+STATE_INDEX = {name: i for i, (name, _) in enumerate(RIGID_STATES)}
 
 
 @dataclass(frozen=True)

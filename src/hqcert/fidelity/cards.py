@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimResult, trim
 from hqcert.errors import InputError
@@ -295,7 +296,6 @@ def time_history_test(
 
 #: acceptable Tischler cost (fidelity.md, provisional): J_avg <= 100
 COST_ACCEPTABLE = 100.0
-AXIS_CHANNELS = {"pitch": ("theta", "d_lon"), "roll": ("phi", "d_lat"), "yaw": ("psi", "d_ped")}
 
 
 def load_frequency_reference(path: Path) -> dict[str, np.ndarray]:
@@ -321,7 +321,7 @@ def frequency_test(
     from hqcert.fidelity.frequency import mismatch_cost, muad_check
 
     ref = load_frequency_reference(reference_path)
-    output, pilot = AXIS_CHANNELS[spec.axis]
+    output, pilot = ATTITUDE_AXES[spec.axis]
     omega = ref["omega_rad_s"]
     model = linearize_closed_loop(aircraft, result).siso_response(output, pilot)(omega)
     reference = 10 ** (ref["gain_db"] / 20) * np.exp(1j * np.radians(ref["phase_deg"]))

@@ -1,12 +1,12 @@
 """Batched ADS-33E bandwidth and phase delay with exact delays.
 
-The definitions, the grid, the continuous phase and the crossing rules are those of
-:func:`hqcert.metrics.bandwidth.bandwidth`: the response is evaluated on the same log-spaced
-grid, the phase is unwrapped from the 2π branch nearest the reference phase at the lowest grid
-point, the lowest crossing is the first grid interval whose end values change sign, and each
-crossing is refined between its two grid points on the continuous phase ``φ(ω_left) +
-angle(H(ω) / H(ω_left))`` (or the gain) to the same tolerance as :func:`scipy.optimize.brentq`,
-here with a vectorised Chandrupatla iteration over every sample and axis at once.
+The one implementation of the definitions of :mod:`hqcert.metrics.bandwidth` (whose
+:func:`~hqcert.metrics.bandwidth.bandwidth` is a batch of one): the response is evaluated on a
+log-spaced grid, the phase is unwrapped from the 2π branch nearest the reference phase at the
+lowest grid point, the lowest crossing is the first grid interval whose end values change sign,
+and each crossing is refined between its two grid points on the continuous phase ``φ(ω_left) +
+angle(H(ω) / H(ω_left))`` (or the gain) to a relative tolerance of 1e-15 with a vectorised
+Chandrupatla iteration over every sample and axis at once.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics._channels import (
     ChannelModel,
@@ -23,13 +24,15 @@ from hqcert.metrics._channels import (
     exact_delays,
     needed_entries,
 )
-from hqcert.metrics.bandwidth import (
-    _MAX_GRID_STEP_RAD,
-    _XTOL_REL,
-    DEFAULT_LOW_FREQUENCY_PHASE_DEG,
-    GAIN_MARGIN_DB,
-    PHASE_MARGIN_DEG,
-)
+
+GAIN_MARGIN_DB = 6.0
+PHASE_MARGIN_DEG = 45.0
+#: Reference phase [deg] at the lowest grid point per response type (selects the 2π branch).
+DEFAULT_LOW_FREQUENCY_PHASE_DEG = {"rate": -90.0, "acah": 0.0}
+#: Largest phase change between grid points that the unwrapping accepts [rad].
+_MAX_GRID_STEP_RAD = math.pi / 2
+#: Relative frequency tolerance of the refined crossings.
+_XTOL_REL = 1e-15
 
 #: Quantities per axis, in the order of the value keys ``"<axis>.<quantity>"``.
 QUANTITIES = (
@@ -108,18 +111,50 @@ class AttitudeResponses:
         return out
 
 
+class OneResponse:
+    """One SISO response ``H(ω)`` as a batch of one sample and one pair (the scalar path).
+
+    Parameters
+    ----------
+    response : callable
+        Vectorised ``response(omega_rad_s) -> complex ndarray`` of the shape of its argument.
+    """
+
+    n_samples = 1
+
+    def __init__(self, response):
+        self._response = response
+
+    def __call__(self, omega_rad_s: np.ndarray, rows=None) -> np.ndarray:
+        """Responses at ``omega`` (shape (1, q) or (q,)) [rad/s], shape (1, 1, q)."""
+        omega = np.asarray(omega_rad_s, dtype=float).reshape(-1)
+        values = np.asarray(self._response(omega), dtype=complex)
+        if values.shape != omega.shape:
+            raise InputError(
+                f"response returned shape {values.shape} for {omega.shape} frequencies",
+                field="response",
+            )
+        return values[None, None, :]
+
+    def on_grid(self, omega_rad_s: np.ndarray, chunk: int) -> np.ndarray:
+        """Responses on the grid, shape (1, 1, n_w)."""
+        return self(omega_rad_s)
+
+
+@np.errstate(divide="ignore", invalid="ignore")  # unusable responses give NaN, with a code
 def batch_bandwidth(
-    responses: AttitudeResponses,
+    responses: AttitudeResponses | OneResponse,
     response_types: list[str],
     band_rad_s: tuple[float, float],
     n_grid: int,
     grid_chunk: int = 32,
-) -> tuple[list[dict[str, np.ndarray]], list[dict[str, np.ndarray]]]:
+    reference_phase_deg: list[float] | None = None,
+) -> tuple[list[dict[str, np.ndarray]], list[dict[str, np.ndarray]], _Curves]:
     """Bandwidth and phase delay of every pair of ``responses`` for every sample.
 
     Parameters
     ----------
-    responses : AttitudeResponses
+    responses : AttitudeResponses or OneResponse
         One pair per attitude axis.
     response_types : list of {"rate", "acah"}
         Per pair.
@@ -129,6 +164,9 @@ def batch_bandwidth(
         Grid points over the band.
     grid_chunk : int
         Samples per evaluation on the grid (bounds the memory).
+    reference_phase_deg : list of float, optional
+        Per pair, the phase [deg] selecting the 2π branch at the lowest grid point (default
+        :data:`~hqcert.metrics.bandwidth.DEFAULT_LOW_FREQUENCY_PHASE_DEG` of its type).
 
     Returns
     -------
@@ -137,12 +175,16 @@ def batch_bandwidth(
         ``limited_by`` as strings (``""`` when undefined) and ``pio_susceptible`` as bools.
     codes : list of dict
         Per pair, the reason code of every quantity (:mod:`hqcert.metrics._batch_reasons`).
+    curves : _Curves
+        The grid, the values on it, their continuous phase [rad] and gain [dB].
     """
     n_axes = len(response_types)
     grid = np.geomspace(band_rad_s[0], band_rad_s[1], int(n_grid))
     values = responses.on_grid(grid, grid_chunk)  # (n_axes, n_s, n_w)
     n_s = values.shape[1]
-    curves = _Curves(grid, values, response_types)
+    if reference_phase_deg is None:
+        reference_phase_deg = [DEFAULT_LOW_FREQUENCY_PHASE_DEG[t] for t in response_types]
+    curves = _Curves(grid, values, reference_phase_deg)
     code = {q: np.zeros((n_axes, n_s), dtype=np.uint8) for q in QUANTITIES}
     usable = curves.usable
     unusable_code = np.where(curves.finite, R.BW_PHASE_TOO_FAST, R.BW_NOT_FINITE)
@@ -256,22 +298,20 @@ def batch_bandwidth(
             }
         )
         codes.append(c)
-    return out, codes
+    return out, codes, curves
 
 
 class _Curves:
     """Grid values, continuous phase [rad] and gain [dB] of every axis and sample."""
 
-    def __init__(self, grid: np.ndarray, values: np.ndarray, response_types: list[str]):
+    def __init__(self, grid: np.ndarray, values: np.ndarray, reference_phase_deg: list[float]):
         self.grid = grid
         self.values = values
         self.finite = np.all(np.isfinite(values) & (values != 0), axis=2)
         safe = np.where(self.finite[:, :, None], values, 1.0)
         steps = np.angle(safe[:, :, 1:] / safe[:, :, :-1])
         self.usable = self.finite & ~(np.max(np.abs(steps), axis=2) > _MAX_GRID_STEP_RAD)
-        reference = np.array(
-            [math.radians(DEFAULT_LOW_FREQUENCY_PHASE_DEG[t]) for t in response_types]
-        )[:, None]
+        reference = np.radians(np.asarray(reference_phase_deg, dtype=float))[:, None]
         start = np.angle(safe[:, :, 0])
         start = start + 2.0 * math.pi * np.round((reference - start) / (2.0 * math.pi))
         self.phase = np.concatenate(

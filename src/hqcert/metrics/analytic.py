@@ -2,18 +2,18 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import expm
 
-from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
+from hqcert.axes import ATTITUDE_AXES
+from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes
+from hqcert.metrics.stability import unstable_text
 from hqcert.metrics.time_domain import HeaveFit, heave_fit
 from hqcert.model.linear import LinearModel
-
-#: axis -> (attitude output, pilot input)
-ATTITUDE_AXES = {"pitch": ("theta", "d_lon"), "roll": ("phi", "d_lat"), "yaw": ("psi", "d_ped")}
 
 
 @dataclass(frozen=True)
@@ -30,6 +30,45 @@ class AnalyticMetrics:
             "heave": self.heave.to_dict(),
             "modes": [m.to_dict() for m in self.modes],
         }
+
+
+def closed_loop_bandwidth(response, poles, **options) -> BandwidthResult:
+    """Bandwidth and phase delay of a closed-loop attitude response, undefined when the closed
+    loop is unstable.
+
+    Parameters
+    ----------
+    response
+        The attitude response, as for :func:`hqcert.metrics.bandwidth.bandwidth`.
+    poles : array_like of complex
+        Eigenvalues [1/s] of the closed loop (Padé-closed delays,
+        :func:`hqcert.metrics.stability.closed_loop_poles`), judged by the rule of
+        :mod:`hqcert.metrics.stability`.
+    **options
+        Keyword arguments of :func:`~hqcert.metrics.bandwidth.bandwidth`.
+
+    Returns
+    -------
+    BandwidthResult
+        For an unstable closed loop every frequency and ``tau_p_s`` are None, ``limited_by``
+        None, ``pio_susceptible`` False and ``reason`` says which pole diverges; the response on
+        the grid is kept (for a Bode plot).
+    """
+    result = bandwidth(response, **options)
+    why = unstable_text(poles)
+    if why is None:
+        return result
+    return dataclasses.replace(
+        result,
+        omega_bw_rad_s=None,
+        omega_bw_phase_rad_s=None,
+        omega_bw_gain_rad_s=None,
+        omega_180_rad_s=None,
+        tau_p_s=None,
+        limited_by=None,
+        pio_susceptible=False,
+        reason=why,
+    )
 
 
 def step_response(
@@ -82,7 +121,7 @@ def analytic_metrics(
     model: LinearModel,
     response_types: dict[str, str],
     *,
-    band_rad_s: tuple[float, float] = (0.1, 300.0),
+    band_rad_s: tuple[float, float] = DEFAULT_BAND_RAD_S,
     n_grid: int = 256,
     pade_order: int = 3,
 ) -> AnalyticMetrics:

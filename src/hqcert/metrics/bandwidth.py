@@ -18,6 +18,10 @@ log-spaced grid, the 2π branch of the lowest grid point is the one closest to t
 and the phase is unwrapped along the grid. Crossings are refined by root finding between grid
 points, where the continuous phase is the phase at the left grid point plus
 ``angle(H(omega) / H(omega_left))``.
+
+One engine computes these numbers on every path: :func:`bandwidth` is a batch of one of
+:mod:`hqcert.metrics._batch_bandwidth` (the Monte Carlo's), and the response of a
+:class:`~hqcert.model.linear.LinearModel` channel is evaluated by the batched channel model.
 """
 
 from __future__ import annotations
@@ -28,20 +32,45 @@ from dataclasses import dataclass
 
 import control
 import numpy as np
-from scipy.optimize import brentq
 
+from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.errors import InputError
+from hqcert.metrics import _batch_reasons as R
+from hqcert.metrics._batch_bandwidth import (
+    _MAX_GRID_STEP_RAD,
+    DEFAULT_LOW_FREQUENCY_PHASE_DEG,
+    GAIN_MARGIN_DB,
+    PHASE_MARGIN_DEG,
+    AttitudeResponses,
+    OneResponse,
+    batch_bandwidth,
+)
+from hqcert.metrics._channels import Structure
+from hqcert.model.linear import ChannelResponse
+from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import finite_float
 
-GAIN_MARGIN_DB = 6.0
-PHASE_MARGIN_DEG = 45.0
+__all__ = [
+    "DEFAULT_BAND_RAD_S",
+    "DEFAULT_LOW_FREQUENCY_PHASE_DEG",
+    "GAIN_MARGIN_DB",
+    "PHASE_MARGIN_DEG",
+    "BandwidthResult",
+    "bandwidth",
+]
+
 RESPONSE_TYPES = ("rate", "acah")
 PHASE_DELAY_METHODS = ("two_point", "fit")
-DEFAULT_LOW_FREQUENCY_PHASE_DEG = {"rate": -90.0, "acah": 0.0}
-
+#: Points of the least-squares phase line of the "fit" phase delay.
 _FIT_POINTS = 1001
-_MAX_GRID_STEP_RAD = math.pi / 2
-_XTOL_REL = 1e-15
+#: The quantities whose reasons make up a result's ``reason``, in order.
+_REASON_ORDER = (
+    "omega_bw_phase_rad_s",
+    "omega_180_rad_s",
+    "omega_bw_gain_rad_s",
+    "tau_p_s",
+    "omega_bw_rad_s",
+)
 
 Response = Callable[[np.ndarray], np.ndarray]
 
@@ -120,7 +149,7 @@ def bandwidth(
     response_type: str = "rate",
     delay_s: float = 0.0,
     integrate: bool = False,
-    band_rad_s=(0.1, 100.0),
+    band_rad_s=DEFAULT_BAND_RAD_S,
     n_grid: int = 2000,
     low_frequency_phase_deg: float | None = None,
     phase_delay_method: str = "two_point",
@@ -181,148 +210,74 @@ def bandwidth(
         low_frequency_phase_deg = DEFAULT_LOW_FREQUENCY_PHASE_DEG[response_type]
     reference_deg = finite_float(low_frequency_phase_deg, "low_frequency_phase_deg")
 
-    curve = _ContinuousResponse(
-        _attitude_response(response, delay_s, integrate),
-        np.geomspace(band[0], band[1], int(n_grid)),
-        math.radians(reference_deg),
+    responses = _responses(response, delay_s, integrate)
+    values, codes, curves = batch_bandwidth(
+        responses, [response_type], band, int(n_grid), reference_phase_deg=[reference_deg]
     )
-    band_text = f"band [{band[0]:g}, {band[1]:g}] rad/s"
-    reasons: list[str] = []
+    values, codes = values[0], codes[0]
+    _refuse_unusable(int(codes["omega_180_rad_s"][0]), curves)
 
-    omega_phase = curve.lowest_phase_crossing(-math.pi + math.radians(PHASE_MARGIN_DEG))
-    if omega_phase is None:
-        reasons.append(f"phase does not reach -135 deg in {band_text}: phase bandwidth undefined")
+    def number(quantity: str) -> float | None:
+        value = float(values[quantity][0])
+        return value if math.isfinite(value) else None
 
-    omega_180 = curve.lowest_phase_crossing(-math.pi)
-    omega_gain = None
-    tau_p = None
-    if omega_180 is None:
-        reasons.append(
-            f"phase does not reach -180 deg in {band_text}: omega_180, gain bandwidth and phase "
-            "delay undefined"
-        )
-    else:
-        target_db = curve.gain_db_at(omega_180) + GAIN_MARGIN_DB
-        omega_gain = curve.lowest_gain_crossing(target_db, omega_180)
-        if omega_gain is None:
-            reasons.append(
-                f"gain does not reach gain(omega_180) + {GAIN_MARGIN_DB:g} dB = {target_db:.6g} dB "
-                f"below omega_180 = {omega_180:.6g} rad/s: gain bandwidth undefined"
-            )
-        if 2.0 * omega_180 > band[1]:
-            reasons.append(
-                f"2 omega_180 = {2.0 * omega_180:.6g} rad/s is above the band top "
-                f"{band[1]:g} rad/s: phase delay undefined"
-            )
-        else:
-            tau_p = _phase_delay_s(curve, omega_180, phase_delay_method)
-
-    pio_susceptible = False
-    if response_type == "acah":
-        omega_bw = omega_phase
-        pio_susceptible = None not in (omega_gain, omega_phase) and omega_gain < omega_phase
-    elif omega_gain is not None and omega_phase is not None:
-        omega_bw = min(omega_gain, omega_phase)
-    elif omega_180 is None and omega_phase is not None:
-        omega_bw = omega_phase
-        reasons.append("bandwidth taken as the phase bandwidth (ADS-33 practice)")
-    else:
-        omega_bw = None
-        reasons.append("rate-response bandwidth undefined")
-
-    if omega_bw is None:
-        limited_by = None
-    elif omega_bw == omega_phase:
-        limited_by = "phase"
-    else:
-        limited_by = "gain"
-
+    omega_180, tau_p = number("omega_180_rad_s"), number("tau_p_s")
+    if tau_p is not None and phase_delay_method == "fit":
+        omega = np.linspace(omega_180, 2.0 * omega_180, _FIT_POINTS)[None, :]
+        phase = curves.phase_at(omega, np.zeros(_FIT_POINTS, dtype=int), responses)[0]
+        tau_p = float(-np.polyfit(omega[0], phase, 1)[0] / 2.0)
+    reasons = dict.fromkeys(
+        R.REASONS[int(codes[q][0])] for q in _REASON_ORDER if codes[q][0] != R.DEFINED
+    )
     return BandwidthResult(
-        omega_bw_rad_s=omega_bw,
-        omega_bw_phase_rad_s=omega_phase,
-        omega_bw_gain_rad_s=omega_gain,
+        omega_bw_rad_s=number("omega_bw_rad_s"),
+        omega_bw_phase_rad_s=number("omega_bw_phase_rad_s"),
+        omega_bw_gain_rad_s=number("omega_bw_gain_rad_s"),
         omega_180_rad_s=omega_180,
         tau_p_s=tau_p,
-        limited_by=limited_by,
-        reason="; ".join(reasons) if reasons else None,
+        limited_by=str(values["limited_by"][0]) or None,
+        reason="; ".join(reasons) or None,
         response_type=response_type,
-        pio_susceptible=bool(pio_susceptible),
+        pio_susceptible=bool(values["pio_susceptible"][0]),
         phase_delay_method=phase_delay_method,
         band_rad_s=band,
-        omega_rad_s=curve.omega_rad_s,
-        gain_db=curve.gain_db,
-        phase_deg=np.degrees(curve.phase_rad),
+        omega_rad_s=curves.grid,
+        gain_db=curves.gain_db[0, 0],
+        phase_deg=np.degrees(curves.phase[0, 0]),
     )
 
 
-class _ContinuousResponse:
-    """A frequency response on a log grid with its continuous phase, evaluable between points."""
-
-    def __init__(self, response: Response, omega_rad_s: np.ndarray, reference_phase_rad: float):
-        self._response = response
-        self.omega_rad_s = omega_rad_s
-        self._values = _evaluate(response, omega_rad_s)
-        steps_rad = np.angle(self._values[1:] / self._values[:-1])
-        if steps_rad.size and np.max(np.abs(steps_rad)) > _MAX_GRID_STEP_RAD:
-            at = omega_rad_s[int(np.argmax(np.abs(steps_rad)))]
-            raise InputError(
-                f"phase changes by more than {math.degrees(_MAX_GRID_STEP_RAD):g} deg between grid "
-                f"points near {at:.6g} rad/s; increase n_grid",
-                field="n_grid",
-            )
-        start_rad = float(np.angle(self._values[0]))
-        start_rad += 2.0 * math.pi * round((reference_phase_rad - start_rad) / (2.0 * math.pi))
-        self.phase_rad = start_rad + np.concatenate(([0.0], np.cumsum(steps_rad)))
-        self.gain_db = 20.0 * np.log10(np.abs(self._values))
-
-    def phase_rad_at(self, omega_rad_s: np.ndarray) -> np.ndarray:
-        """Continuous phase [rad] at frequencies inside the grid range (1-D array)."""
-        omega = np.asarray(omega_rad_s, dtype=float)
-        left = np.searchsorted(self.omega_rad_s, omega, side="right") - 1
-        left = np.clip(left, 0, self.omega_rad_s.size - 2)
-        ratio = _evaluate(self._response, omega) / self._values[left]
-        return self.phase_rad[left] + np.angle(ratio)
-
-    def gain_db_at(self, omega_rad_s: float) -> float:
-        """Gain [dB] at one frequency."""
-        return float(20.0 * np.log10(np.abs(_evaluate(self._response, np.array([omega_rad_s]))[0])))
-
-    def lowest_phase_crossing(self, target_rad: float) -> float | None:
-        """Lowest frequency in the grid range where the continuous phase equals ``target_rad``."""
-        return _lowest_root(
-            lambda omega: float(self.phase_rad_at(np.array([omega]))[0]) - target_rad,
-            self.omega_rad_s,
-            self.phase_rad - target_rad,
+def _refuse_unusable(code: int, curves) -> None:
+    """A response that is not finite and nonzero on the grid, or whose phase cannot be
+    unwrapped on it, is bad input to the scalar function."""
+    if code == R.BW_NOT_FINITE:
+        raise InputError("response must be finite and nonzero in the search band", field="response")
+    if code == R.BW_PHASE_TOO_FAST:
+        steps = np.abs(np.angle(curves.values[0, 0, 1:] / curves.values[0, 0, :-1]))
+        at = curves.grid[int(np.argmax(steps))]
+        raise InputError(
+            f"phase changes by more than {math.degrees(_MAX_GRID_STEP_RAD):g} deg between grid "
+            f"points near {at:.6g} rad/s; increase n_grid",
+            field="n_grid",
         )
 
-    def lowest_gain_crossing(self, target_db: float, omega_top_rad_s: float) -> float | None:
-        """Lowest frequency in ``[omega_min, omega_top_rad_s]`` where the gain is ``target_db``."""
-        below = self.omega_rad_s < omega_top_rad_s
-        nodes = np.append(self.omega_rad_s[below], omega_top_rad_s)
-        values = np.append(self.gain_db[below], self.gain_db_at(omega_top_rad_s)) - target_db
-        return _lowest_root(lambda omega: self.gain_db_at(omega) - target_db, nodes, values)
 
-
-def _lowest_root(func, nodes: np.ndarray, values: np.ndarray) -> float | None:
-    """Lowest root of ``func`` from its ``values`` at ascending ``nodes``; None if none."""
-    signs = np.sign(values)
-    hits = np.flatnonzero((signs[:-1] == 0) | (signs[:-1] * signs[1:] < 0))
-    if hits.size == 0:
-        return float(nodes[-1]) if signs[-1] == 0 else None
-    i = int(hits[0])
-    if signs[i] == 0:
-        return float(nodes[i])
-    return float(brentq(func, nodes[i], nodes[i + 1], xtol=_XTOL_REL * nodes[i]))
-
-
-def _phase_delay_s(curve: _ContinuousResponse, omega_180_rad_s: float, method: str) -> float:
-    """Phase delay τp [s] from the continuous phase between ω180 and 2ω180."""
-    if method == "two_point":
-        phase_2w180_rad = float(curve.phase_rad_at(np.array([2.0 * omega_180_rad_s]))[0])
-        return (-math.pi - phase_2w180_rad) / (2.0 * omega_180_rad_s)
-    omega = np.linspace(omega_180_rad_s, 2.0 * omega_180_rad_s, _FIT_POINTS)
-    slope_rad_per_rad_s = np.polyfit(omega, curve.phase_rad_at(omega), 1)[0]
-    return float(-slope_rad_per_rad_s / 2.0)
+def _responses(response, delay_s: float, integrate: bool):
+    """The attitude response as a batch of one: a linear model's channel through the batched
+    channel model, any other response as a callable (with the extra delay and integration)."""
+    if isinstance(response, ChannelResponse) and not delay_s and not integrate:
+        batch = LinearModelBatch.from_model(response.model, 1)
+        return AttitudeResponses(
+            batch.A,
+            batch.B,
+            batch.C,
+            batch.D,
+            batch.input_delay_s,
+            batch.internal_delay_s,
+            Structure.of(batch),
+            [(response.i_out, response.i_in)],
+        )
+    return OneResponse(_attitude_response(response, delay_s, integrate))
 
 
 def _attitude_response(response, delay_s: float, integrate: bool) -> Response:
@@ -358,19 +313,6 @@ def _attitude_response(response, delay_s: float, integrate: bool) -> Response:
         return values
 
     return attitude
-
-
-def _evaluate(response: Response, omega_rad_s: np.ndarray) -> np.ndarray:
-    """Evaluate ``response`` and check that it is finite, nonzero and of the grid's shape."""
-    values = np.asarray(response(omega_rad_s), dtype=complex)
-    if values.shape != omega_rad_s.shape:
-        raise InputError(
-            f"response returned shape {values.shape} for {omega_rad_s.shape} frequencies",
-            field="response",
-        )
-    if not np.all(np.isfinite(values)) or np.any(values == 0):
-        raise InputError("response must be finite and nonzero in the search band", field="response")
-    return values
 
 
 def _band(band_rad_s) -> tuple[float, float]:

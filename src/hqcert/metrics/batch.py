@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics._batch_bandwidth import QUANTITIES, AttitudeResponses, batch_bandwidth
@@ -37,8 +38,7 @@ from hqcert.metrics._batch_heave import (
 )
 from hqcert.metrics._batch_modes import CLUSTER_RTOL, closed_loop, loop_modes, loop_states
 from hqcert.metrics._channels import ChannelModel, Structure, needed_entries
-from hqcert.metrics.analytic import ATTITUDE_AXES
-from hqcert.metrics.bandwidth import RESPONSE_TYPES, _band
+from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, RESPONSE_TYPES, _band
 from hqcert.metrics.modes import REAL_TOLERANCE
 from hqcert.metrics.stability import unstable_poles
 from hqcert.model.linear_batch import LinearModelBatch
@@ -163,7 +163,7 @@ def batch_analytic_metrics(
     batch: LinearModelBatch,
     response_types: Mapping[str, str],
     *,
-    band_rad_s: tuple[float, float] = (0.1, 300.0),
+    band_rad_s: tuple[float, float] = DEFAULT_BAND_RAD_S,
     n_grid: int = 256,
     pade_order: int = 3,
     tracked_modes: Sequence[complex] | None = None,
@@ -332,7 +332,7 @@ class _Plan:
                 self.pairs,
                 model=model,
             )
-            result, code = batch_bandwidth(responses, self.kinds, band, n_grid, GRID_CHUNK)
+            result, code, _ = batch_bandwidth(responses, self.kinds, band, n_grid, GRID_CHUNK)
             for a in range(len(self.axes)):
                 for quantity in QUANTITIES:
                     self.bandwidth[a].setdefault(quantity, []).append(result[a][quantity])

@@ -35,15 +35,17 @@ import control
 import numpy as np
 from scipy.optimize import brentq, minimize_scalar
 
+from hqcert.axes import AXES
+from hqcert.dynamics.vehicle import STATE_INDEX
 from hqcert.errors import InputError
-from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
+from hqcert.metrics.stability import UNSTABLE_TEXT, closed_loop_poles, unstable_poles
 from hqcert.model.linear import LinearModel
 from hqcert.validation import finite_float
 
 DRB_LEVEL_DB = -3.0
 AXIS_CHANNELS = {
-    "pitch": ("sensor:theta", "sensor:q"),
-    "roll": ("sensor:phi", "sensor:p"),
+    axis: (f"sensor:{AXES[axis].attitude}", f"sensor:{AXES[axis].rate}")
+    for axis in ("pitch", "roll")
 }
 """Sensed attitude and rate delay channels of each attitude loop."""
 CRITERIA_NOTE = (
@@ -311,7 +313,7 @@ def attitude_disturbance_rejection(
         raise InputError(f"axis must be one of {tuple(AXIS_CHANNELS)}, got {axis!r}", field="axis")
     result = disturbance_rejection(sensor_sensitivity(model, *AXIS_CHANNELS[axis]), **options)
     if check_stability and model.A.shape[0]:
-        poles = np.linalg.eigvals(np.asarray(model.rational(pade_order).A))
+        poles = closed_loop_poles(model, pade_order)
         worst = poles[np.argmax(poles.real)]
         if unstable_poles(worst):
             return dataclasses.replace(
@@ -421,10 +423,10 @@ def excursion_statistics(
     def peak(v):
         return np.max(np.abs(v), axis=1)
 
-    att = np.degrees(dev[..., 6:9])
-    rates = np.degrees(dev[..., 3:6])
-    horizontal = np.hypot(dev[..., 9], dev[..., 10])
-    height = -dev[..., 11]
+    att = np.degrees(dev[..., [STATE_INDEX[s] for s in ("phi", "theta", "psi")]])
+    rates = np.degrees(dev[..., [STATE_INDEX[s] for s in ("p", "q", "r")]])
+    horizontal = np.hypot(dev[..., STATE_INDEX["x_n"]], dev[..., STATE_INDEX["y_e"]])
+    height = -dev[..., STATE_INDEX["z_d"]]
     return ExcursionStatistics(
         start_s=float(t[0]),
         end_s=float(t[-1]),

@@ -11,10 +11,11 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from hqcert.dynamics.closed_loop import ClosedLoopVehicle
+from hqcert.axes import AXES, response_type
+from hqcert.dynamics.closed_loop import PILOT_INPUTS, ClosedLoopVehicle
 from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimResult
-from hqcert.dynamics.vehicle import climb_rate_m_s
+from hqcert.dynamics.vehicle import STATE_INDEX, climb_rate_m_s
 from hqcert.errors import InputError
 from hqcert.ftm.signals import design_sweep, pulse, step
 from hqcert.metrics.bandwidth import BandwidthResult
@@ -36,8 +37,10 @@ from hqcert.metrics.time_domain import (
 from hqcert.model.load import Aircraft
 
 #: axis -> (pilot input, attitude state index, rate state index)
-AXES = {"pitch": ("d_lon", 7, 4), "roll": ("d_lat", 6, 3), "yaw": ("d_ped", 8, 5)}
-PILOT_INDEX = {"d_lon": 0, "d_lat": 1, "d_ped": 2, "d_col": 3, "d_push": 4}
+_CHANNELS = {
+    name: (axis.pilot_input, STATE_INDEX[axis.attitude], STATE_INDEX[axis.rate])
+    for name, axis in AXES.items()
+}
 STEP_S = 0.005
 START_S = 1.0
 
@@ -48,9 +51,9 @@ def _time(duration_s: float) -> np.ndarray:
 
 def _batch(t_s: np.ndarray, signals: list[tuple[str, np.ndarray]]) -> np.ndarray:
     """Pilot inputs (n_samples, n_t, 5), one sample per (input name, history)."""
-    pilot = np.zeros((len(signals), t_s.size, len(PILOT_INDEX)))
+    pilot = np.zeros((len(signals), t_s.size, len(PILOT_INPUTS)))
     for k, (name, values) in enumerate(signals):
-        pilot[k, :, PILOT_INDEX[name]] = values
+        pilot[k, :, PILOT_INPUTS.index(name)] = values
     return pilot
 
 
@@ -110,7 +113,7 @@ def quickness_study(
     itself, before the translation that follows a held attitude builds up (sideways drift
     brings weathervaning yaw moments that a hovering eVTOL's weak yaw control cannot hold).
     """
-    _, attitude, rate = AXES[axis]
+    _, attitude, rate = _CHANNELS[axis]
     t = _time(duration_s)
     pilot, kind, amplitudes = _quickness_pilot(aircraft, axis, targets_deg, t)
     history = _fly(aircraft, result, t, pilot)
@@ -123,7 +126,7 @@ def quickness_study(
 
 def _quickness_pilot(aircraft: Aircraft, axis: str, targets_deg, t: np.ndarray):
     """Pilot inputs (one sample per attitude change), the input kind and the amplitudes [%]."""
-    name = AXES[axis][0]
+    name = _CHANNELS[axis][0]
     signals, amplitudes = [], []
     kind = "step"
     for target in targets_deg:
@@ -165,7 +168,7 @@ def sampled_quickness(
     min_change_deg, quickness_per_s : numpy.ndarray, shape (n_mc, len(targets_deg))
         NaN where a point is undefined.
     """
-    _, attitude, rate = AXES[axis]
+    _, attitude, rate = _CHANNELS[axis]
     t = _time(duration_s)
     pilot, _, _ = _quickness_pilot(aircraft, axis, targets_deg, t)
     k = len(targets_deg)
@@ -220,14 +223,14 @@ def control_power(
     """Full-stick steps in both directions on each axis (one batch of 2 × axes samples)."""
     t = _time(duration_s)
     signals = [
-        (AXES[a][0], step(t, sign * stick_pct, start_s=START_S))
+        (_CHANNELS[a][0], step(t, sign * stick_pct, start_s=START_S))
         for a in axes
         for sign in (1.0, -1.0)
     ]
     history = _fly(aircraft, result, t, _batch(t, signals))
     out = {}
     for k, axis in enumerate(axes):
-        rate = AXES[axis][2]
+        rate = _CHANNELS[axis][2]
         pos, neg = (
             achieved_rate(
                 t, history.x[2 * k + j, :, rate], start_s=START_S, window_s=t[-1] - START_S
@@ -276,21 +279,22 @@ def coupling_study(
             if kind == "step"
             else pulse(t, amplitude, width, start_s=START_S)
         )
-        signals.append((AXES[axis][0], sig))
+        signals.append((_CHANNELS[axis][0], sig))
     history = _fly(aircraft, result, t, _batch(t, signals))
     x_pitch, x_roll = history.x[0], history.x[1]
+    theta, phi = STATE_INDEX["theta"], STATE_INDEX["phi"]
     return CouplingStudy(
         pitch_roll_coupling(
             t,
-            x_pitch[:, 7] - x_pitch[0, 7],
-            x_pitch[:, 6] - x_pitch[0, 6],
+            x_pitch[:, theta] - x_pitch[0, theta],
+            x_pitch[:, phi] - x_pitch[0, phi],
             start_s=START_S,
             window_s=window_s,
         ),
         pitch_roll_coupling(
             t,
-            x_roll[:, 6] - x_roll[0, 6],
-            x_roll[:, 7] - x_roll[0, 7],
+            x_roll[:, phi] - x_roll[0, phi],
+            x_roll[:, theta] - x_roll[0, theta],
             start_s=START_S,
             window_s=window_s,
         ),
@@ -372,14 +376,14 @@ def identified_bandwidth(
         d = designs[axis]
         for record in range(records):
             sign = 1.0 if record % 2 == 0 else -1.0  # mirrored records
-            signals.append((AXES[axis][0], sign * d.signal(t)))
+            signals.append((_CHANNELS[axis][0], sign * d.signal(t)))
     history = _fly(aircraft, result, t, _batch(t, signals))
-    law_kind = {a: "acah" if _law(aircraft, a).type == "acah" else "rate" for a in axes}
+    law_kind = {a: response_type(aircraft.spec.control_laws, a) for a in axes}
     out = {}
     for j, axis in enumerate(axes):
-        name, attitude, _ = AXES[axis]
+        name, attitude, _ = _CHANNELS[axis]
         rows = range(j * records, (j + 1) * records)
-        u = [history.u[k][:, PILOT_INDEX[name]] for k in rows]
+        u = [history.u[k][:, PILOT_INPUTS.index(name)] for k in rows]
         y = [history.x[k][:, attitude] - history.x[k][0, attitude] for k in rows]
         analysis = (
             ANALYSIS_MIN_PER_OMEGA_BW * expected[axis].omega_bw_rad_s,

@@ -49,3 +49,34 @@ def unstable(eigenvalues) -> np.ndarray:
         True where any eigenvalue is unstable.
     """
     return unstable_poles(eigenvalues).any(axis=-1)
+
+
+def closed_loop_poles(model, pade_order: int = 3) -> np.ndarray:
+    """Eigenvalues [1/s] of a linear model with its delays Padé-closed at ``pade_order``.
+
+    Parameters
+    ----------
+    model : hqcert.model.linear.LinearModel
+    pade_order : int
+        Padé order of every delay (1..10), the assessment's ``settings.pade_order``.
+    """
+    return np.linalg.eigvals(np.asarray(model.rational(pade_order).A))
+
+
+def unstable_text(poles) -> str | None:
+    """Why the metrics of a closed loop with these eigenvalues are undefined (None if stable).
+
+    Parameters
+    ----------
+    poles : array_like of complex, shape (n,)
+        Eigenvalues [1/s] of the Padé-closed loop.
+    """
+    poles = np.atleast_1d(np.asarray(poles, dtype=complex))
+    bad = poles[unstable_poles(poles)]
+    if bad.size == 0:
+        return None
+    worst = bad[np.argmax(bad.real)]
+    return (
+        f"{UNSTABLE_TEXT} ({bad.size} pole(s) with positive real part, worst "
+        f"λ = {worst.real:.3g}{worst.imag:+.3g}j 1/s)"
+    )

@@ -305,9 +305,15 @@ class ChannelResponse:
         The model.
     i_out, i_in : int
         External output and input indices.
+
+    Attributes
+    ----------
+    model : LinearModel
+    i_out, i_in : int
     """
 
     def __init__(self, model: LinearModel, i_out: int, i_in: int):
+        self.model, self.i_out, self.i_in = model, i_out, i_in
         p, m, k = len(model.outputs), len(model.inputs), len(model.internal_delays)
         rows = [i_out, *range(p, p + k)]
         cols = [i_in, *range(m, m + k)]
