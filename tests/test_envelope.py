@@ -322,3 +322,48 @@ def test_wing_roll_damping_gives_the_one_degree_of_freedom_roll_mode(model_copy)
     assert roll.level.level is not None
     l_p = 0.25 * 1.225 * 14.0 * 0.78 * 3.0**2 * clp
     assert roll.quantities["tau_r_s"] == pytest.approx(0.807 / -l_p, rel=0.15)
+
+
+def test_gain_schedule_keeps_the_total_pitch_damping_through_transition(aircraft):
+    """The bundled schedule takes back the tail's pitch damping gained above 6 m/s: the sum of
+    the rate gain and the airframe's own damping -Iyy M_q (from the linearised flight model, an
+    independent measure of the tail estimate behind the schedule) stays that of 6 m/s."""
+    from hqcert.dynamics.linearize import linearize_bare_airframe
+    from hqcert.dynamics.trim import closed_loop_at
+
+    total = []
+    for speed in (6.0, 10.0, 14.0):
+        result = trim(aircraft, TrimCondition(speed_m_s=speed, interference=False))
+        model = linearize_bare_airframe(aircraft, result)
+        q = model.state_names.index("q")
+        airframe = -model.A[q, q] * aircraft.spec.mass.inertia.iyy_kg_m2
+        gain = closed_loop_at(aircraft, result).laws.pitch.rate_gain_nm_s_per_rad
+        total.append(gain + airframe)
+    assert closed_loop_at(aircraft, trim(aircraft, TrimCondition())).laws == (
+        aircraft.spec.control_laws.at_speed(0.0)
+    )
+    assert aircraft.spec.control_laws.at_speed(3.0).pitch.rate_gain_nm_s_per_rad == 7.301
+    assert np.ptp(total) / total[0] < 0.02
+
+
+def test_gain_schedule_of_a_non_gain_field_is_refused():
+    import yaml
+    from pydantic import ValidationError
+
+    data = yaml.safe_load((REFERENCE_MODEL / "aircraft.yaml").read_text())
+    data["control_laws"]["schedule"]["pitch"] = {"stick_gain_deg_per_pct": [1, 1, 1, 1]}
+    with pytest.raises(ValidationError, match="not a feedback gain"):
+        AircraftFile.model_validate(data)
+    data["control_laws"]["schedule"]["pitch"] = {"rate_gain_nm_s_per_rad": [1, 1]}
+    with pytest.raises(ValidationError, match="needs 4 values"):
+        AircraftFile.model_validate(data)
+
+
+def test_a_degraded_law_drops_the_schedule_of_the_law_it_replaces(aircraft):
+    from hqcert.dynamics.failures import apply_failure, load_failures
+
+    catalogue = load_failures(REFERENCE_MODEL / "failures.yaml", aircraft)
+    case = next(c for c in catalogue.failures if c.id == "law-mode.rate")
+    failed = apply_failure(aircraft, case).spec.control_laws
+    assert failed.pitch.type == "rate" and failed.schedule.pitch == {}
+    assert failed.at_speed(14.0).pitch == failed.pitch

@@ -90,7 +90,7 @@ class ClosedLoopVehicle:
     vehicle : Vehicle
         Vehicle data (its sample axis sets the batch of per-sample parameters).
     laws : ControlLaws
-        The flight control laws of the model file.
+        The flight control laws of the model file (scheduled gains taken at the trim airspeed).
     trim : TrimPoint
         Trim state and commands the laws regulate about.
     wind : Wind, optional
@@ -100,6 +100,8 @@ class ClosedLoopVehicle:
 
     def __init__(self, vehicle: Vehicle, laws: ControlLaws, trim: TrimPoint, *, wind=None):
         self.vehicle = vehicle
+        # gain scheduling: the gains of the trim's airspeed (calm-air trim: |V| of the state)
+        laws = laws.at_speed(float(np.linalg.norm(trim.x_vehicle[0:3])))
         self.laws = laws
         self.trim = trim
         system = control_law_system(laws)

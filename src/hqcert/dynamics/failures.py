@@ -378,7 +378,13 @@ def _with_motor(aircraft: Aircraft, rotor_names: Sequence[str], tag: str, **moto
 
 
 def _with_laws(aircraft: Aircraft, **update) -> Aircraft:
+    """The aircraft with some control-law fields replaced; a replaced axis law drops its gain
+    schedule (the schedule was made for the law it replaces)."""
     spec = aircraft.spec
+    schedule = spec.control_laws.schedule
+    replaced = {"pitch", "roll", "yaw", "heave"} & set(update)
+    if schedule is not None and replaced and "schedule" not in update:
+        update["schedule"] = schedule.model_copy(update={key: {} for key in replaced})
     laws = spec.control_laws.model_copy(update=update)
     return dataclasses.replace(aircraft, spec=spec.model_copy(update={"control_laws": laws}))
 

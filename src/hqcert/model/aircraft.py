@@ -9,6 +9,7 @@ inside that folder.
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -342,6 +343,59 @@ class HeaveRateLaw(Frozen):
 AxisLaw = Annotated[AttitudeCommandLaw | RateCommandLaw, Field(discriminator="type")]
 
 
+FEEDBACK_GAINS = (
+    "attitude_gain_nm_per_rad",
+    "rate_gain_nm_s_per_rad",
+    "integral_gain_nm_per_rad_s",
+    "integral_gain_nm_per_rad",
+    "rate_gain_n_s_per_m",
+    "integral_gain_n_per_m",
+)
+"""Gain fields of the axis laws that a :class:`GainSchedule` may schedule."""
+
+
+class GainSchedule(Frozen):
+    """Feedback gains of the control laws versus trim airspeed (gain scheduling by speed).
+
+    For each axis (``pitch``, ``roll``, ``yaw``, ``heave``) a mapping from a gain field of that
+    axis' law (e.g. ``rate_gain_nm_s_per_rad``) to its values at ``speeds_m_s``; linear in
+    airspeed between them and held at the end values outside. A listed gain replaces the law's
+    own value at every speed. The closed loop about a trim uses the gains at the trim's airspeed
+    (frozen during a manoeuvre flown from it).
+    """
+
+    speeds_m_s: list[NonNegativeFloat] = Field(min_length=2)
+    pitch: dict[str, list[PositiveFloat]] = {}
+    roll: dict[str, list[PositiveFloat]] = {}
+    yaw: dict[str, list[PositiveFloat]] = {}
+    heave: dict[str, list[PositiveFloat]] = {}
+
+    @model_validator(mode="after")
+    def _shape(self) -> GainSchedule:
+        speeds = self.speeds_m_s
+        if any(b <= a for a, b in itertools.pairwise(speeds)):
+            raise ValueError("schedule speeds_m_s must increase")
+        for axis in ("pitch", "roll", "yaw", "heave"):
+            for gain, values in getattr(self, axis).items():
+                if gain not in FEEDBACK_GAINS:
+                    raise ValueError(
+                        f"schedule {axis}.{gain} is not a feedback gain; "
+                        f"feedback gains: {', '.join(FEEDBACK_GAINS)}"
+                    )
+                if len(values) != len(speeds):
+                    raise ValueError(
+                        f"schedule {axis}.{gain} needs {len(speeds)} values, one per speed"
+                    )
+        return self
+
+    def gains_at(self, axis: str, speed_m_s: float) -> dict[str, float]:
+        """The scheduled gains of ``axis`` at an airspeed [m/s]."""
+        return {
+            gain: float(np.interp(speed_m_s, self.speeds_m_s, values))
+            for gain, values in getattr(self, axis).items()
+        }
+
+
 class ControlLaws(Frozen):
     """Flight control laws: pilot inputs in % of stick travel (±100 %), positive for nose up
     (longitudinal), right roll (lateral), nose right (pedal) and climb (collective).
@@ -358,6 +412,28 @@ class ControlLaws(Frozen):
     heave: HeaveRateLaw
     design_rule: str = ""
     failed_sensors: tuple[Literal["theta", "q", "phi", "p", "r", "h_dot"], ...] = ()
+    schedule: GainSchedule | None = None
+
+    @model_validator(mode="after")
+    def _scheduled_gains_exist(self) -> ControlLaws:
+        if self.schedule is not None:
+            for axis in ("pitch", "roll", "yaw", "heave"):
+                law = getattr(self, axis)
+                unknown = sorted(set(getattr(self.schedule, axis)) - set(type(law).model_fields))
+                if unknown:
+                    raise ValueError(f"schedule {axis}: the {law.type} law has no gains {unknown}")
+        return self
+
+    def at_speed(self, speed_m_s: float) -> ControlLaws:
+        """The laws with the scheduled gains of an airspeed [m/s] (self without a schedule)."""
+        if self.schedule is None:
+            return self
+        update = {
+            axis: getattr(self, axis).model_copy(update=self.schedule.gains_at(axis, speed_m_s))
+            for axis in ("pitch", "roll", "yaw", "heave")
+            if getattr(self.schedule, axis)
+        }
+        return self.model_copy(update=update)
 
 
 class AircraftFile(Frozen):
