@@ -4,7 +4,6 @@
 seed: 20261212
 samples: 1000
 sampler: sobol
-batch_size: 1000
 confidence: 0.95
 convergence_half_width: 0.025
 nonlinear_samples: 32

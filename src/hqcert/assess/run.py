@@ -14,6 +14,7 @@ import numpy as np
 
 from hqcert.assess.cruise import bare_airframe_modes, judge_mode
 from hqcert.assess.disturbances import transient_values, turbulence_response
+from hqcert.assess.log import RunLog
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
 from hqcert.assess.provenance import InputFile, input_file, provenance
@@ -70,12 +71,19 @@ def unstable_reason(condition_modes: tuple[Mode, ...]) -> str | None:
 
 
 class ConditionEvidence:
-    """Trim, linear model, modes and the flown studies of one flight condition (lazy)."""
+    """Trim, linear model, modes and the flown studies of one flight condition (lazy).
 
-    def __init__(self, aircraft: Aircraft, condition, plan: Plan):
+    ``log`` says each stage as it starts (``where``: the condition and, for a failed aircraft,
+    its failure case)."""
+
+    def __init__(self, aircraft: Aircraft, condition, plan: Plan, log: RunLog | None = None):
         self.aircraft = aircraft
         self.plan = plan
         self.name = condition.name
+        self.log = log or RunLog()
+        failure = aircraft.name.partition(" [")[2].rstrip("]")
+        self.where = self.name + (f" ({failure})" if failure else "")
+        self.log.stage(f"trim and linearise {self.where}")
         self.trim = trim(aircraft, condition.trim_condition())
         self.linear = linearize_closed_loop(aircraft, self.trim)
         self.modes = tuple(modes(self.linear, pade_order=plan.settings.pade_order))
@@ -102,6 +110,7 @@ class ConditionEvidence:
             }
         )
         expected = {a: self.analytic_bandwidth(a, (0.1, 300.0)) for a in axes}
+        self.log.stage(f"fly frequency sweeps ({', '.join(axes)}) at {self.where}")
         return manoeuvres.identified_bandwidth(self.aircraft, self.trim, tuple(axes), expected)
 
     @functools.cached_property
@@ -110,18 +119,24 @@ class ConditionEvidence:
 
     @functools.cached_property
     def control_power(self) -> dict:
+        self.log.stage(f"fly full-stick inputs (control power) at {self.where}")
         return manoeuvres.control_power(self.aircraft, self.trim)
 
     @functools.cache  # noqa: B019 - one evidence object per run
     def quickness(self, axis: str, changes_deg: tuple[float, ...]):
+        self.log.stage(
+            f"fly {len(changes_deg)} {axis} attitude changes (quickness) at {self.where}"
+        )
         return manoeuvres.quickness_study(self.aircraft, self.trim, axis, changes_deg)
 
     @functools.cache  # noqa: B019
     def heave(self, step_pct: float):
+        self.log.stage(f"fly a {step_pct:g} % collective step (heave) at {self.where}")
         return manoeuvres.heave_study(self.aircraft, self.trim, amplitude_pct=step_pct)
 
     @functools.cached_property
     def coupling(self):
+        self.log.stage(f"fly pitch and roll inputs (coupling) at {self.where}")
         return manoeuvres.coupling_study(self.aircraft, self.trim)
 
     @functools.cache  # noqa: B019
@@ -136,6 +151,10 @@ class ConditionEvidence:
                 and (c.records, c.duration_s) == (records, duration_s)
             )
         )
+        self.log.stage(
+            f"fly {records} turbulence records of {duration_s:g} s per level "
+            f"({', '.join(levels)}) at {self.where}"
+        )
         return turbulence_response(
             self.aircraft, self.trim, levels, records=records, duration_s=duration_s
         )
@@ -148,11 +167,13 @@ def run_assessment(
     seed: int | None = None,
     options: RunOptions | None = None,
     criteria: tuple[str | Path, ...] = (),
+    batch_size: int | None = None,
 ) -> AssessmentResults:
     """Run every check of a plan, and its Monte Carlo when the plan specifies uncertainty.
 
-    ``samples`` and ``seed`` override the plan's uncertainty specification; ``options`` say
-    where the Monte Carlo runs (executor, workers, saved batches, progress bar). ``criteria``:
+    ``samples``, ``seed`` and ``batch_size`` override the plan's uncertainty specification;
+    ``options`` say where the Monte Carlo runs (executor, workers, saved batches) and how the run
+    talks (``options.log``: a line per stage, the results as decided, progress bars). ``criteria``:
     criteria files read after the bundled ones and the plan's ``criteria:`` (a known id is
     replaced, a new one added).
 
@@ -165,7 +186,10 @@ def run_assessment(
     """
     plan_path = Path(plan_path)
     plan, model_path = load_plan(plan_path)
-    plan = plan.model_copy(update={"uncertainty": apply_overrides(plan.uncertainty, samples, seed)})
+    options = options or RunOptions()
+    log = options.log
+    spec = apply_overrides(plan.uncertainty, samples, seed, batch_size)
+    plan = plan.model_copy(update={"uncertainty": spec})
     user_criteria = [plan_path.parent / f for f in plan.criteria] + [Path(f) for f in criteria]
     library = load_criteria(overrides=user_criteria)
     for check in plan.checks:
@@ -182,19 +206,30 @@ def run_assessment(
             )
     aircraft = load_model(model_path)
     inputs = _inputs(plan, plan_path, model_path, aircraft, library)
-    evidence = {c.name: ConditionEvidence(aircraft, c, plan) for c in plan.conditions}
-    checks = tuple(_run_check(check, evidence[check.condition], library) for check in plan.checks)
-    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library)
+    log.stage(
+        f"plan {plan.name}: {len(plan.conditions)} conditions, {len(plan.checks)} checks, "
+        f"{len(plan.failures.cases) if plan.failures else 0} failure cases, "
+        f"{len(plan.fidelity)} fidelity cards"
+    )
+    evidence = {c.name: ConditionEvidence(aircraft, c, plan, log) for c in plan.conditions}
+    checks = []
+    for check in plan.checks:
+        checks.append(_run_check(check, evidence[check.condition], library))
+        if plan.uncertainty is None:
+            log.result(checks[-1])
+    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log)
     uncertainty = None
     if plan.uncertainty is not None:
-        uncertainty = run_uncertainty(plan, aircraft, evidence, library, options or RunOptions())
-        checks = tuple(with_probability(c, uncertainty.checks[c.id]) for c in checks)
+        uncertainty = run_uncertainty(plan, aircraft, evidence, library, options)
+        checks = [with_probability(c, uncertainty.checks[c.id]) for c in checks]
+        for check in checks:
+            log.result(check)
     criteria_files = {
         f.resolve(): input_file("criteria", f, plan_path.parent) for f in library.files
     }
     checks = tuple(_with_origin(c, library, criteria_files) for c in (*checks, *failure_checks))
     matrix = None if plan.mhqrm is None else assess_mhqrm(plan, checks, uncertainty, failure_rows)
-    fidelity = run_plan_fidelity(plan, plan_path, aircraft, tolerances)
+    fidelity = run_plan_fidelity(plan, plan_path, aircraft, tolerances, log)
     condition_modes = tuple(
         ConditionModes(e.name, e.linear.name, plan.settings.pade_order, e.modes)
         for e in evidence.values()
@@ -213,11 +248,12 @@ def run_assessment(
         uncertainty,
         matrix,
         plan.mhqrm is not None and plan.mhqrm.gate,
-        None if plan.corridor is None else _corridor(aircraft, plan.corridor),
+        None if plan.corridor is None else _corridor(aircraft, plan.corridor, log),
     )
 
 
-def _corridor(aircraft: Aircraft, section) -> Corridor:
+def _corridor(aircraft: Aircraft, section, log: RunLog) -> Corridor:
+    log.stage(f"transition corridor at {len(section.speeds_m_s)} speeds")
     return transition_corridor(
         aircraft,
         section.speeds_m_s,
@@ -263,8 +299,11 @@ def _with_origin(check: CheckResult, library, files: dict[Path, InputFile]) -> C
     return dataclasses.replace(check, criterion_file=record.path, criterion_sha256=record.sha256)
 
 
-def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tuple:
-    """The checks of every failure case, re-run on the failed aircraft, and its transients.
+def run_failures(
+    plan: Plan, plan_path: Path, aircraft: Aircraft, library, log: RunLog | None = None
+) -> tuple:
+    """The checks of every failure case, re-run on the failed aircraft, and its transients
+    (``log`` says each case and each result as it is decided).
 
     A failed aircraft that cannot be trimmed at a condition gives its checks there no Level,
     with the trim error as the reason (the cells they feed are then not assessed).
@@ -277,6 +316,7 @@ def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tu
     """
     if plan.failures is None:
         return (), {}
+    log = log or RunLog()
     catalogue = load_failures(plan_path.parent / plan.failures.file, aircraft)
     cases = {c.id: c for c in catalogue.failures}
     by_id = {c.id: c for c in plan.checks}
@@ -290,6 +330,7 @@ def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tu
                 field="failures.cases",
             )
         case = cases[spec.case]
+        log.stage(f"failure case {case.id}: {len(spec.checks)} checks on the failed aircraft")
         failed = apply_failure(aircraft, case)
         failed_evidence: dict[str, ConditionEvidence | AnalysisError] = {}
         for check_id in spec.checks:
@@ -299,7 +340,7 @@ def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tu
             if check.condition not in failed_evidence:
                 try:
                     failed_evidence[check.condition] = ConditionEvidence(
-                        failed, conditions[check.condition], plan
+                        failed, conditions[check.condition], plan, log
                     )
                 except AnalysisError as exc:
                     failed_evidence[check.condition] = exc
@@ -309,8 +350,11 @@ def run_failures(plan: Plan, plan_path: Path, aircraft: Aircraft, library) -> tu
             else:
                 result = _run_check(check, found, library)
             out.append(dataclasses.replace(result, failure=case.id))
+            log.result(out[-1])
         if spec.transient is not None:
+            log.stage(f"fly the sudden failure {case.id} from trim at {spec.transient.condition}")
             out.append(_transient_check(spec, case, aircraft, conditions, library))
+            log.result(out[-1])
     rows = {s.case: mhqrm_failure_condition(cases[s.case]) for s in plan.failures.cases}
     return tuple(out), rows
 
@@ -345,20 +389,25 @@ def _not_computed(check, criterion: Criterion, why: str) -> CheckResult:
 
 
 def run_plan_fidelity(
-    plan: Plan, plan_path: Path, aircraft: Aircraft, tolerances
+    plan: Plan, plan_path: Path, aircraft: Aircraft, tolerances, log: RunLog | None = None
 ) -> tuple[FidelityResult, ...]:
-    """Every fidelity entry of a plan, in order."""
+    """Every fidelity entry of a plan, in order (``log`` says each card as it is decided)."""
+    log = log or RunLog()
     conditions = {c.name: c for c in plan.conditions}
-    return tuple(
-        run_fidelity(
-            entry,
-            None if entry.test is None else tolerances.get(entry.test),
-            aircraft,
-            conditions[entry.condition],
-            plan_path.parent,
+    cards = []
+    for entry in plan.fidelity:
+        log.stage(f"fidelity {entry.id}: {entry.kind} at {entry.condition}")
+        cards.append(
+            run_fidelity(
+                entry,
+                None if entry.test is None else tolerances.get(entry.test),
+                aircraft,
+                conditions[entry.condition],
+                plan_path.parent,
+            )
         )
-        for entry in plan.fidelity
-    )
+        log.result(cards[-1])
+    return tuple(cards)
 
 
 def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> CheckResult:

@@ -15,6 +15,8 @@ probability both meet the requirement.
 from __future__ import annotations
 
 import dataclasses
+import functools
+import math
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -23,6 +25,7 @@ import numpy as np
 import pandas as pd
 import pydantic
 
+from hqcert.assess.log import RunLog
 from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, response_type
 from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
@@ -45,13 +48,14 @@ INTERACTION_SAMPLES = 4
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How the Monte Carlo runs (none of it changes the numbers)."""
+    """How the Monte Carlo runs (none of it changes the numbers); ``log`` prints its stages and
+    progress bars."""
 
     executor: str = "serial"
     scheduler: str | None = None
     workers: int | None = None
     store: Path | None = None
-    progress: bool = False
+    log: RunLog = dataclasses.field(default_factory=RunLog)
 
 
 @dataclass(frozen=True)
@@ -95,7 +99,7 @@ class UncertaintyResults:
             "seed": self.spec.seed,
             "samples": self.spec.samples,
             "sampler": self.spec.sampler,
-            "batch_size": self.spec.batch_size,
+            "batch_size": self.spec.batch_samples(),
             "confidence": self.spec.confidence,
             "rule": (
                 f"P(Level <= required) >= {self.spec.confidence:g} (point estimate, "
@@ -181,16 +185,19 @@ def run_uncertainty(
             tuple(tracked[condition.name]),
         )
         store = None if options.store is None else options.store / slug(condition.name)
+        label = f"Monte Carlo {condition.name}"
+        batch = spec.batch_samples()
+        options.log.stage(_study_line(label, "linear models", spec.samples, batch))
         metrics[condition.name] = montecarlo.run(
             montecarlo.evaluate_linear,
             study,
             design,
-            batch_size=spec.batch_size,
+            batch_size=batch,
             executor=options.executor,
             scheduler=options.scheduler,
             workers=options.workers,
             store=store,
-            progress=options.progress,
+            progress=functools.partial(options.log.bar, label=label),
         )
         model_error[condition.name] = {
             "curve_error": dict(zip(parametric.ids, parametric.curve_error, strict=True)),
@@ -224,6 +231,11 @@ def run_uncertainty(
     )
 
 
+def _study_line(label: str, model: str, samples: int, batch: int) -> str:
+    batches = math.ceil(samples / batch)
+    return f"{label} on the {model}: {samples} samples in {batches} batches of {batch}"
+
+
 def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[str, pd.DataFrame]:
     """Per quickness check, the flown points of the first ``nonlinear_samples`` samples."""
     columns = [j for j, i in enumerate(design.ids) if nonlinear_path(i)]
@@ -248,16 +260,22 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
             subset.ids,
         )
         store = None if options.store is None else options.store / f"quickness-{check.id}"
+        label = f"Monte Carlo {check.id}"
+        flights = 4 * len(check.changes_deg)  # manoeuvres flown per sample
+        batch = spec.batch_samples(n)
+        if spec.batch_size is not None:
+            batch = max(1, spec.batch_size // flights)
+        options.log.stage(_study_line(label, "nonlinear model", n, batch))
         out[check.id] = montecarlo.run(
             montecarlo.evaluate_quickness,
             study,
             subset,
-            batch_size=max(1, spec.batch_size // (4 * len(check.changes_deg))),
+            batch_size=batch,
             executor=options.executor,
             scheduler=options.scheduler,
             workers=options.workers,
             store=store,
-            progress=options.progress,
+            progress=functools.partial(options.log.bar, label=label),
         )
     return out
 
@@ -508,13 +526,21 @@ def with_probability(check_result, probability: CheckProbability):
     )
 
 
-def apply_overrides(spec: UncertaintySpec | None, samples: int | None, seed: int | None):
-    """The plan's specification with the command line's sample count and seed."""
-    if samples is None and seed is None:
+def apply_overrides(
+    spec: UncertaintySpec | None,
+    samples: int | None,
+    seed: int | None,
+    batch_size: int | None = None,
+):
+    """The plan's specification with the command line's sample count, seed and batch size."""
+    given = (("samples", samples), ("seed", seed), ("batch_size", batch_size))
+    update = {k: v for k, v in given if v is not None}
+    if not update:
         return spec
     if spec is None:
-        raise InputError("--samples/--seed need an uncertainty specification in the plan")
-    update = {k: v for k, v in (("samples", samples), ("seed", seed)) if v is not None}
+        raise InputError(
+            "--samples/--seed/--batch-size need an uncertainty specification in the plan"
+        )
     try:
         return UncertaintySpec.model_validate({**spec.model_dump(), **update})
     except pydantic.ValidationError as exc:

@@ -84,7 +84,17 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="FOLDER",
         help="save each batch in FOLDER and reuse the batches saved there by an earlier run",
     )
-    mc.add_argument("--quiet", action="store_true", help="no progress bar")
+    mc.add_argument(
+        "--batch-size",
+        type=options.integer(1, 1_000_000),
+        metavar="N",
+        help="samples per batch (default: a tenth of a study of 100 samples or more)",
+    )
+    assess.add_argument(
+        "--quiet",
+        action="store_true",
+        help="say nothing on stderr while running (no stage lines, results or progress bars)",
+    )
 
     schema = sub.add_parser("schema", help="print a JSON Schema")
     schema.add_argument("kind", choices=["model", "plan", "linear"])
@@ -319,6 +329,7 @@ def _terminate_as_interrupt():
 
 
 def _cmd_assess(args) -> int:
+    from hqcert.assess.log import RunLog
     from hqcert.assess.run import run_assessment
     from hqcert.assess.uncertainty import RunOptions
     from hqcert.report.write import write_outputs
@@ -330,7 +341,7 @@ def _cmd_assess(args) -> int:
         scheduler=args.scheduler,
         workers=args.workers,
         store=None if args.resume is None else Path(args.resume),
-        progress=not args.quiet,
+        log=RunLog(enabled=not args.quiet),
     )
     results = run_assessment(
         plan_path,
@@ -338,9 +349,12 @@ def _cmd_assess(args) -> int:
         seed=args.seed,
         options=options,
         criteria=tuple(args.criteria),
+        batch_size=args.batch_size,
     )
     out_dir = Path(args.output) if args.output else Path("reports") / results.plan_name
+    options.log.stage(f"write the report to {out_dir}")
     written = write_outputs(results, out_dir)
+    options.log.stage("done")
     for item in (*results.checks, *results.fidelity):
         print(item.summary_line())
     for path in written:

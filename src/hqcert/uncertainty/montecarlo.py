@@ -12,7 +12,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -167,7 +166,7 @@ def run(
     scheduler: str | None = None,
     workers: int | None = None,
     store: Path | None = None,
-    progress: bool = False,
+    progress: Callable[[int, int], object] | None = None,
 ) -> pd.DataFrame:
     """Evaluate every sample of ``design`` in batches; one row per sample, in sample order.
 
@@ -182,8 +181,9 @@ def run(
     executor, scheduler, workers : see :func:`hqcert.uncertainty.executors.run_batches`.
     store : path, optional
         Folder for the saved batches (resume); nothing is saved when omitted.
-    progress : bool
-        Show a progress bar (only on a terminal).
+    progress : callable, optional
+        ``progress(total_batches, batches_already_done)`` returns a progress bar (``update(1)``
+        per batch, ``close()``) or None; no bar when omitted.
     """
     n = design.values.shape[0]
     starts = list(range(0, n, batch_size))
@@ -191,7 +191,7 @@ def run(
     if store is not None:
         done = _resume(store, _manifest(study, design, batch_size, evaluate))
     todo = [(s, (s, design.values[s : s + batch_size])) for s in starts if s not in done]
-    bar = _progress(len(starts), len(starts) - len(todo), progress)
+    bar = None if progress is None else progress(len(starts), len(starts) - len(todo))
     try:
         for start, frame in run_batches(
             evaluate, study, todo, executor=executor, scheduler=scheduler, workers=workers
@@ -243,11 +243,3 @@ def _resume(store: Path, manifest: dict) -> dict[int, pd.DataFrame]:
     for file in sorted(store.glob("batch-*.parquet")):
         done[int(file.stem.split("-")[1])] = pd.read_parquet(file)
     return done
-
-
-def _progress(total: int, initial: int, wanted: bool):
-    if not wanted or not sys.stderr.isatty():
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, initial=initial, unit="batch", desc="Monte Carlo", file=sys.stderr)

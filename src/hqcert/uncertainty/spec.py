@@ -27,6 +27,7 @@ uniforms and through each marginal's inverse CDF. Rank order within a parameter 
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -175,6 +176,8 @@ class SensitivitySettings(_Frozen):
 class UncertaintySpec(_Frozen):
     """How many samples, how drawn, of which parameters; how the probabilities are judged.
 
+    ``batch_size``: samples per batch (the numbers do not depend on it); by default a tenth of a
+    study of at least 100 samples (:meth:`batch_samples`), so progress shows in ten steps.
     ``nonlinear_samples``: how many of the samples also fly the nonlinear (quickness) studies
     (the first ones of the design; 0 for none). ``confidence``: the probability a verdict must
     reach (P(Level ≤ required) ≥ confidence). ``convergence_half_width``: the largest 95 %
@@ -184,7 +187,7 @@ class UncertaintySpec(_Frozen):
     seed: Annotated[int, Field(ge=0)]
     samples: Annotated[int, Field(ge=SAMPLE_COUNT_RANGE[0], le=SAMPLE_COUNT_RANGE[1])] = 1000
     sampler: Sampler = "sobol"
-    batch_size: Annotated[int, Field(ge=1, le=1_000_000)] = 1000
+    batch_size: Annotated[int, Field(ge=1, le=1_000_000)] | None = None
     parameters: tuple[ParameterSpec, ...] = Field(min_length=1)
     correlations: tuple[Correlation, ...] = ()
     confidence: Annotated[float, Field(gt=0.5, lt=1.0)] = 0.95
@@ -208,6 +211,14 @@ class UncertaintySpec(_Frozen):
                 raise ValueError(f"correlations.{i}: {sorted(twice)} already in another group")
             seen |= set(group.parameters)
         return self
+
+    def batch_samples(self, n: int | None = None) -> int:
+        """Samples per batch for a study of ``n`` samples (default ``samples``): ``batch_size``
+        when given, otherwise ``ceil(n / 10)`` for ``n ≥ 100`` and one batch below."""
+        n = self.samples if n is None else n
+        if self.batch_size is not None:
+            return self.batch_size
+        return max(1, math.ceil(n / 10)) if n >= 100 else max(1, n)
 
     @property
     def paths(self) -> tuple[str, ...]:
