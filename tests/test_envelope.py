@@ -367,3 +367,33 @@ def test_a_degraded_law_drops_the_schedule_of_the_law_it_replaces(aircraft):
     failed = apply_failure(aircraft, case).spec.control_laws
     assert failed.pitch.type == "rate" and failed.schedule.pitch == {}
     assert failed.at_speed(14.0).pitch == failed.pitch
+
+
+def test_motors_switched_off_in_powered_lift_hold_a_steady_closed_loop(aircraft):
+    from hqcert.dynamics.trim import closed_loop_at
+
+    condition = TrimCondition(speed_m_s=12.0, motors_off=("R2L", "R2R"))
+    result = trim(aircraft, condition)
+    off = [result.rotor_names.index(n) for n in ("R2L", "R2R")]
+    assert np.all(result.rotor_omega_rad_s[off] == 0.0) and np.all(result.rotor_thrust_n[off] == 0)
+    assert result.lift_rotors == "powered" and result.stopped_rotors == ("R2L", "R2R")
+    # the augmented aircraft at its trim: every state derivative but the position's vanishes
+    # (body, motors of the powered and the stopped rotors, laws)
+    system = closed_loop_at(aircraft, result)
+    x = system.initial_state(1)
+    u = np.zeros((1, system.n_inputs))
+    w = system.initial_delay_history(1)
+    derivative = system.derivative(0.0, x, u, w)[0]
+    assert derivative[9] == pytest.approx(12.0)  # north position rate
+    assert np.max(np.abs(np.delete(derivative, [9, 10, 11]))) < 1e-6
+    with pytest.raises(InputError, match="not lift rotors"):
+        trim(aircraft, TrimCondition(speed_m_s=12.0, motors_off=("PL",)))
+
+
+def test_plan_condition_passes_lift_rotor_choice_and_motors_off():
+    from hqcert.assess.plan import FlightCondition
+
+    condition = FlightCondition(name="x", speed_m_s=12.0, motors_off=["R2L"]).trim_condition()
+    assert condition.motors_off == ("R2L",) and condition.lift_rotors == "powered"
+    stopped = FlightCondition(name="y", speed_m_s=14.0, lift_rotors="stopped").trim_condition()
+    assert stopped.lift_rotors == "stopped"

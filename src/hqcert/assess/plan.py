@@ -26,7 +26,8 @@ class FlightCondition(_Frozen):
     ``pitch_deg`` prescribes the trim pitch attitude in forward flight (default level when the
     aircraft has pushers); ``interference`` switches the rotor-wake interference tables
     (default: as the model file says); ``lift_rotors: stopped`` trims wing-borne with the lift
-    motors off (:mod:`hqcert.dynamics.trim`). ``phase`` (phase of flight) and ``envelope``
+    motors off, ``motors_off`` switches off single lift motors in powered lift
+    (:mod:`hqcert.dynamics.trim`). ``phase`` (phase of flight) and ``envelope``
     (normal, operational or limit flight envelope) place the condition in the MHQRM matrix.
     """
 
@@ -38,6 +39,7 @@ class FlightCondition(_Frozen):
     pitch_deg: Annotated[float, Field(ge=-45.0, le=45.0)] | None = None
     interference: bool | None = None
     lift_rotors: Literal["powered", "stopped"] = "powered"
+    motors_off: list[str] = []
     phase: str | None = None
     envelope: Literal["NFE", "OFE", "LFE"] = "NFE"
 
@@ -53,6 +55,7 @@ class FlightCondition(_Frozen):
             pitch_deg=self.pitch_deg,
             interference=self.interference,
             lift_rotors=self.lift_rotors,
+            motors_off=tuple(self.motors_off),
         )
 
 

@@ -41,7 +41,8 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
 
     Priority when a rotor would leave its thrust range: the collective part is kept (clipped
     per rotor if it alone is out of range), the roll and pitch part is scaled by the largest
-    common factor in [0, 1] that fits, then the yaw part likewise.
+    common factor in [0, 1] that fits, then the yaw part likewise. A rotor whose motor is off
+    gets zero thrust and does not limit the others.
     """
     alloc = vehicle.allocation
     low, high = vehicle.omega_limits_rad_s()
@@ -49,6 +50,7 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
     t_max = vehicle.thrust_constant_n_s2 * high**2
     base = np.clip(virtual[:, :1] * alloc[:, 0], t_min, t_max)
     for part in (virtual[:, 1:3] @ alloc[:, 1:3].T, virtual[:, 3:4] * alloc[:, 3]):
+        part = np.where(vehicle.rotor_stopped, 0.0, part)  # a motor that is off takes no share
         base = base + _largest_fit(base, part, t_min, t_max)[:, None] * part
     return np.clip(base, t_min, t_max)
 

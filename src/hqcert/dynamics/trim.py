@@ -67,6 +67,9 @@ class TrimCondition:
     lift_rotors : {"powered", "stopped", "auto"}
         Lift rotors turning (powered lift, mixed) or stopped (wing-borne); ``auto``: powered
         when that trims, otherwise stopped.
+    motors_off : tuple of str
+        With the lift rotors powered: lift rotors whose motor is switched off (stopped, with
+        their drag); the others trim through the model's mixer as it is (no re-allocation).
     """
 
     speed_m_s: float = 0.0
@@ -78,6 +81,7 @@ class TrimCondition:
     pusher_throttle_pct: float = 0.0
     interference: bool | None = None
     lift_rotors: Literal["powered", "stopped", "auto"] = "powered"
+    motors_off: tuple[str, ...] = ()
 
     def __post_init__(self):
         for name in (
@@ -103,6 +107,8 @@ class TrimCondition:
             raise InputError("lift_rotors must be 'powered', 'stopped' or 'auto'")
         if self.lift_rotors == "stopped" and self.speed_m_s == 0.0:
             raise InputError("wing-borne flight (lift_rotors 'stopped') needs speed_m_s > 0")
+        if self.motors_off and self.lift_rotors == "stopped":
+            raise InputError("motors_off is for powered lift; wing-borne every lift motor is off")
         if self.lift_rotors == "stopped" and (self.pitch_deg is not None or self.solve_pitch):
             raise InputError("wing-borne, the pitch attitude is solved; leave pitch_deg unset")
 
@@ -160,7 +166,9 @@ class TrimResult:
     @property
     def stopped_rotors(self) -> tuple[str, ...]:
         """Lift rotors whose motor is off."""
-        return self.rotor_names if self.lift_rotors == "stopped" else ()
+        if self.lift_rotors == "stopped":
+            return self.rotor_names
+        return tuple(self.condition.motors_off)
 
     @property
     def deflection_rad(self) -> np.ndarray:
@@ -268,7 +276,7 @@ def _vehicle_state(
     virtual = np.array([unknowns[2] * weight, unknowns[3], unknowns[4], unknowns[5]])
     push_scaled = condition.pusher_throttle_pct / 100.0 if pitch is None else unknowns[0]
     rigid, alpha = _body_state(condition, theta, phi)
-    thrust_cmd = vehicle.allocation @ virtual
+    thrust_cmd = np.where(vehicle.rotor_stopped, 0.0, vehicle.allocation @ virtual)
     omega = np.sqrt(np.maximum(thrust_cmd, 0.0) / vehicle.thrust_constant_n_s2)
     x = np.concatenate([rigid, omega, _pusher_omega(vehicle, push_scaled)])
     return x, virtual, alpha, thrust_cmd
@@ -315,7 +323,10 @@ def trim(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
 
 def _trim_powered(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
     vehicle = build_vehicle(
-        aircraft, altitude_m=condition.altitude_m, interference=condition.interference
+        aircraft,
+        altitude_m=condition.altitude_m,
+        interference=condition.interference,
+        stopped_rotors=condition.motors_off,
     )
     pitch = condition.prescribed_pitch_rad(vehicle.n_pushers > 0)
     guess = np.array([0.0 if pitch is None else 0.5, 0.0, 1.0, 0.0, 0.0, 0.0])
@@ -336,7 +347,7 @@ def _trim_powered(aircraft: Aircraft, condition: TrimCondition) -> TrimResult:
             f"cannot trim at {condition.speed_m_s} m/s: solver did not converge ({message}; "
             f"largest residual {np.max(np.abs(residual)):.3g})" + _limit_hint(vehicle, x)
         )
-    _check_limits(vehicle, condition, x, thrust_cmd)
+    _check_limits(vehicle, condition, x, thrust_cmd, virtual)
     _check_tables(vehicle, x, condition)
     solver = {"method": "scipy.optimize.root (hybr)", "xtol": 1e-13}
     return _result(aircraft, vehicle, condition, x, virtual, alpha, residual, solver, solution)
@@ -440,7 +451,7 @@ def _trim_wing_borne(aircraft: Aircraft, condition: TrimCondition) -> TrimResult
             + _limit_hint(vehicle, x)
             + _lift_hint(vehicle, condition)
         )
-    _check_limits(vehicle, condition, x, np.zeros(base.n_rotors))
+    _check_limits(vehicle, condition, x, np.zeros(base.n_rotors), np.zeros(4))
     _check_deflections(vehicle, condition)
     _check_stall(vehicle, x, condition)
     _check_tables(vehicle, x, condition)
@@ -543,7 +554,11 @@ def _limit_hint(vehicle: Vehicle, x: np.ndarray) -> str:
 
 
 def _check_limits(
-    vehicle: Vehicle, condition: TrimCondition, x: np.ndarray, thrust_cmd: np.ndarray
+    vehicle: Vehicle,
+    condition: TrimCondition,
+    x: np.ndarray,
+    thrust_cmd: np.ndarray,
+    virtual: np.ndarray,
 ) -> None:
     omega = x[vehicle.rotor_slice]
     for i, name in enumerate(vehicle.rotor_names):
@@ -572,7 +587,7 @@ def _check_limits(
                 f"cannot trim at {condition.speed_m_s} m/s: pusher {name} needs {push[i]:.0f} "
                 f"rad/s, beyond omega_max {vehicle.pusher_omega_max_rad_s[i]:.0f} rad/s"
             )
-    allocated = allocate(vehicle, (np.linalg.pinv(vehicle.allocation) @ thrust_cmd)[None])[0]
+    allocated = allocate(vehicle, virtual[None])[0]
     if not np.allclose(allocated, thrust_cmd, rtol=1e-9, atol=1e-9):
         raise AnalysisError(f"cannot trim at {condition.speed_m_s} m/s: the mixer saturates")
 
