@@ -9,6 +9,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from hqcert.axes import DEFAULT_BAND_RAD_S
+from hqcert.criteria.similarity import SimilaritySpec
 from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.model.files import read_yaml, validate
 from hqcert.uncertainty.spec import UncertaintySpec, load_uncertainty
@@ -295,6 +296,7 @@ class Plan(_Frozen):
     failures: FailuresSection | None = None
     mhqrm: MhqrmSection | None = None
     corridor: CorridorSection | None = None
+    similarity: SimilaritySpec | None = None
     settings: Settings = Settings()
 
     @model_validator(mode="after")

@@ -31,6 +31,7 @@ ROLES = (
     "criteria",
     "tolerances",
     "MHQRM table",
+    "similarity rules",
     "reference data",
 )
 _PACKAGES = (

@@ -22,8 +22,15 @@ class CheckResult:
     Attributes
     ----------
     values : dict
-        The metric values the criterion read (units in the keys); None where undefined. For a
-        point series (quickness) the values of the point that decided the Level.
+        The metric values the criterion read (units in the keys), as computed (at model scale);
+        None where undefined. For a point series (quickness) the values of the point that decided
+        the Level.
+    values_full_scale : dict or None
+        ``values`` carried to full scale by the plan's similarity rule (the values the Level is
+        of); None when the plan states no rule (the vehicle judged as if full size).
+    similarity : str or None
+        What the rule did to this check's values, e.g. "judged at full scale, Froude similarity
+        with N = 4: omega_bw_rad_s ÷ 2, tau_p_s × 2"; None when nothing was scaled.
     level : int or None
         Predicted Level (1, 2, 3) or None when it cannot be decided (see ``reason``).
     margin_pct : float or None
@@ -41,7 +48,7 @@ class CheckResult:
         (``"Level 1/2"``, ``"Level 2/3"``, ``"Level 3"``) and quantity: ``{"min": .., "max": ..}``
         (the sides given); None for chart criteria.
     points : list of [x, y]
-        Chart points of the check.
+        Chart points of the check, at full scale when a similarity rule applies.
     detail : dict
         The metric's own result (JSON-able), including the inputs flown.
     failure : str or None
@@ -77,6 +84,8 @@ class CheckResult:
     chart: dict | None
     points: list
     detail: dict
+    values_full_scale: dict | None = None
+    similarity: str | None = None
     probability: dict | None = None
     failure: str | None = None
     limits: dict | None = None
@@ -109,6 +118,8 @@ class CheckResult:
             "criterion_file": self.criterion_file,
             "criterion_sha256": self.criterion_sha256,
             "values": self.values,
+            "values_full_scale": self.values_full_scale,
+            "similarity": self.similarity,
             "level": self.level,
             "required_level": self.required_level,
             "margin_pct": self.margin_pct,
@@ -196,6 +207,7 @@ class AssessmentResults:
     mhqrm: object | None = None
     mhqrm_gate: bool = False
     corridor: object | None = None
+    similarity: dict | None = None
 
     @property
     def gated_failures(self) -> list[str]:
@@ -232,6 +244,7 @@ class AssessmentResults:
     def _document(self) -> dict:
         return {
             "schema_version": RESULTS_SCHEMA_VERSION,
+            "similarity": self.similarity,
             "plan": self.plan_name,
             "description": self.description,
             "model": self.model_name,

@@ -36,6 +36,12 @@ from hqcert.criteria.library import (
     load_criteria,
 )
 from hqcert.criteria.modes import axis_mode
+from hqcert.criteria.similarity import (
+    AS_FULL_SIZE,
+    Similarity,
+    load_similarity,
+    similarity_file,
+)
 from hqcert.dynamics.corridor import Corridor, transition_corridor
 from hqcert.dynamics.failures import apply_failure, load_failures, mhqrm_failure_condition
 from hqcert.dynamics.linearize import linearize_closed_loop
@@ -235,6 +241,7 @@ def run_assessment(
         for e in evidence.values()
     )
     seed_used = None if uncertainty is None else uncertainty.spec.seed
+    similarity = load_similarity(plan.similarity)
     return AssessmentResults(
         plan.name,
         plan.description,
@@ -249,6 +256,7 @@ def run_assessment(
         matrix,
         plan.mhqrm is not None and plan.mhqrm.gate,
         None if plan.corridor is None else _corridor(aircraft, plan.corridor, log),
+        similarity.to_dict(),
     )
 
 
@@ -283,6 +291,8 @@ def _inputs(
         records.append(input_file("tolerances", tolerances_file(), folder))
     if plan.mhqrm is not None:
         records.append(input_file("MHQRM table", mhqrm_file(), folder))
+    if plan.similarity is not None:
+        records.append(input_file("similarity rules", similarity_file(), folder))
     for entry in plan.fidelity:
         reference = (folder / entry.reference).resolve()
         records.append(input_file("reference data", reference, folder))
@@ -321,6 +331,7 @@ def run_failures(
     cases = {c.id: c for c in catalogue.failures}
     by_id = {c.id: c for c in plan.checks}
     conditions = {c.name: c for c in plan.conditions}
+    similarity = load_similarity(plan.similarity)
     out = []
     for spec in plan.failures.cases:
         if spec.case not in cases:
@@ -346,20 +357,25 @@ def run_failures(
                     failed_evidence[check.condition] = exc
             found = failed_evidence[check.condition]
             if isinstance(found, AnalysisError):
-                result = _not_computed(check, library.get(check.criterion), str(found))
+                result = _not_computed(
+                    check,
+                    library.get(check.criterion),
+                    str(found),
+                    load_similarity(plan.similarity),
+                )
             else:
                 result = _run_check(check, found, library)
             out.append(dataclasses.replace(result, failure=case.id))
             log.result(out[-1])
         if spec.transient is not None:
             log.stage(f"fly the sudden failure {case.id} from trim at {spec.transient.condition}")
-            out.append(_transient_check(spec, case, aircraft, conditions, library))
+            out.append(_transient_check(spec, case, aircraft, conditions, library, similarity))
             log.result(out[-1])
     rows = {s.case: mhqrm_failure_condition(cases[s.case]) for s in plan.failures.cases}
     return tuple(out), rows
 
 
-def _transient_check(spec, case, aircraft, conditions, library) -> CheckResult:
+def _transient_check(spec, case, aircraft, conditions, library, similarity) -> CheckResult:
     transient = spec.transient
     check = TransientCheck(
         id=f"transient@{case.id}",
@@ -372,20 +388,21 @@ def _transient_check(spec, case, aircraft, conditions, library) -> CheckResult:
     values, detail = transient_values(
         aircraft, case, conditions[transient.condition].trim_condition()
     )
-    level = evaluate(criterion, values)
+    level = evaluate(criterion, similarity.full_scale(values))
     reason = detail.get("reason")
     if values["peak_attitude_change_deg"] == np.inf:
         reason = (
             f"{level.reason}: departs {detail['time_to_depart_s']:.2f} s after the failure "
             "(attitude change beyond 30 deg)"
         )
-    result = _verdict(check, criterion, level, values, detail, [], reason, None, None)
+    result = _verdict(check, criterion, level, values, detail, [], reason, None, None, similarity)
     return dataclasses.replace(result, failure=case.id)
 
 
-def _not_computed(check, criterion: Criterion, why: str) -> CheckResult:
+def _not_computed(check, criterion: Criterion, why: str, similarity: Similarity) -> CheckResult:
     values = dict.fromkeys(criterion.inputs)
-    return _verdict(check, criterion, evaluate(criterion, values), values, {}, [], why, None, None)
+    level = evaluate(criterion, values)
+    return _verdict(check, criterion, level, values, {}, [], why, None, None, similarity)
 
 
 def run_plan_fidelity(
@@ -411,14 +428,21 @@ def run_plan_fidelity(
 
 
 def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> CheckResult:
+    """One check at one condition: the metric as computed, judged at full scale when the plan
+    states a similarity rule."""
     criterion = library.get(check.criterion)
+    similarity = load_similarity(evidence.plan.similarity)
+
+    def judge(values, row=None) -> LevelResult:
+        return evaluate(criterion, similarity.full_scale(values), row=row)
+
     analytic = identified = None
     points: list[list[float]] = []
     row = None
     reason = None
     if evidence.unstable is not None:
         values, detail, reason = dict.fromkeys(criterion.inputs), {}, evidence.unstable
-        level = evaluate(criterion, values)
+        level = judge(values)
     elif check.metric == "bandwidth":
         analytic = evidence.analytic_bandwidth(check.axis, check.band_rad_s)
         metric = analytic
@@ -435,7 +459,7 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
         }
         if identified is not None and identified.flags:
             values = dict.fromkeys(values)
-        level = evaluate(criterion, values)
+        level = judge(values)
         reason = reason or (None if metric is None else metric.reason)
         points = (
             [[values["omega_bw_rad_s"], values["tau_p_s"]]] if None not in values.values() else []
@@ -443,12 +467,12 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
     elif check.metric == "quickness":
         study = evidence.quickness(check.axis, tuple(check.changes_deg))
         detail = study.to_dict()
-        level, values, points = _worst_point(criterion, study)
+        level, values, points = _worst_point(judge, study)
     elif check.metric == "control_power":
         power = evidence.control_power[check.axis]
         detail, row = power.to_dict(), check.agility
         values = {"achievable_rate_deg_s": power.rate_deg_s}
-        level = evaluate(criterion, values, row=row)
+        level = judge(values, row=row)
     elif check.metric == "damping":
         mode, why = axis_mode(evidence.modes, check.axis)
         if mode is None:
@@ -458,7 +482,7 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
             values = {"zeta": mode.zeta, "omega_n_rad_s": mode.omega_n_rad_s}
             values = {k: values[k] for k in criterion.inputs}
         detail = {"mode": None if mode is None else mode.to_dict(), "selection": why}
-        level = evaluate(criterion, values)
+        level = judge(values)
         reason = None if mode is not None else why
     elif check.metric == "mode":
         judged = judge_mode(criterion, evidence.bare_airframe_modes)
@@ -467,27 +491,29 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
             "mode": None if judged.chosen is None else judged.chosen.to_dict(),
             "selection": judged.mode_reason,
         }
-        level, reason = judged.level, judged.mode_reason
+        level, reason = judge(values), judged.mode_reason
     elif check.metric == "heave":
         fit = evidence.heave(check.step_pct)
         detail = fit.to_dict()
         values = {"t_hdot_eq_s": fit.t_hdot_eq_s, "tau_hdot_eq_s": fit.tau_hdot_eq_s}
-        level = evaluate(criterion, values)
+        level = judge(values)
         reason = fit.reason
     elif check.metric == "turbulence":
         detail = evidence.turbulence(check.records, check.duration_s)[check.level]
         name = {"attitude_rms": "attitude_rms_deg", "saturation": "saturated_fraction"}
         values = {name[check.quantity]: detail[name[check.quantity]]}
-        level = evaluate(criterion, values)
+        level = judge(values)
         if not np.isfinite(values[name[check.quantity]]):
             reason = f"{level.reason}: a turbulence record departs (attitude change beyond 30 deg)"
     else:  # coupling
         coupling = getattr(evidence.coupling, check.direction)
         detail = coupling.to_dict()
         values = {"off_axis_attitude_ratio": coupling.off_axis_attitude_ratio}
-        level = evaluate(criterion, values)
+        level = judge(values)
         reason = coupling.reason
-    return _verdict(check, criterion, level, values, detail, points, reason, analytic, identified)
+    return _verdict(
+        check, criterion, level, values, detail, points, reason, analytic, identified, similarity
+    )
 
 
 def _subsidence(all_modes: tuple[Mode, ...], axis: str, why: str) -> tuple[Mode | None, str]:
@@ -507,12 +533,14 @@ def _subsidence(all_modes: tuple[Mode, ...], axis: str, why: str) -> tuple[Mode 
     )
 
 
-def _worst_point(criterion: Criterion, study) -> tuple[LevelResult, dict, list]:
-    """Level of a point series: the worst point decides (undefined if any is undefined)."""
+def _worst_point(judge, study) -> tuple[LevelResult, dict, list]:
+    """Level of a point series: the worst point decides (undefined if any is undefined).
+
+    ``judge(values)`` gives the Level of one point's values (as computed)."""
     results, points = [], []
     for p in study.points:
         values = {"attitude_change_min_deg": p.min_change_deg, "quickness_per_s": p.q_per_s}
-        results.append((evaluate(criterion, values), values))
+        results.append((judge(values), values))
         if None not in values.values():
             points.append([values["attitude_change_min_deg"], values["quickness_per_s"]])
     undefined = [r for r, _ in results if r.level is None]
@@ -532,8 +560,19 @@ def _worst_point(criterion: Criterion, study) -> tuple[LevelResult, dict, list]:
 
 
 def _verdict(
-    check, criterion, level: LevelResult, values, detail, points, reason, analytic, identified
+    check,
+    criterion,
+    level: LevelResult,
+    values,
+    detail,
+    points,
+    reason,
+    analytic,
+    identified,
+    similarity: Similarity = AS_FULL_SIZE,
 ) -> CheckResult:
+    """The check's result; ``level`` is the Level of ``values`` at full scale (``similarity``),
+    chart ``points`` are given as computed and reported at full scale."""
     if level.level is None:
         reason = reason or level.reason
     passed = level.level is not None and level.level <= check.required_level
@@ -553,6 +592,8 @@ def _verdict(
         required_level=check.required_level,
         gate=check.gate,
         values=values,
+        values_full_scale=None if similarity.rule is None else similarity.full_scale(values),
+        similarity=similarity.note(values),
         level=level.level,
         margin_pct=level.margin_pct,
         status=level.status,
@@ -561,11 +602,19 @@ def _verdict(
         passed=passed,
         chart=chart_data(criterion),
         limits=limits_data(criterion, level.row),
-        points=points,
+        points=_full_scale_points(criterion, points, similarity),
         detail=detail,
         analytic=analytic,
         identified=None if identified is None else identified.identified,
     )
+
+
+def _full_scale_points(criterion: Criterion, points: list, similarity: Similarity) -> list:
+    """Chart points ``[x, y]`` at full scale."""
+    if criterion.chart is None or not points:
+        return points
+    fx, fy = (similarity.factor(q) for q in (criterion.metric.x, criterion.metric.y))
+    return [[x * fx, y * fy] for x, y in points]
 
 
 def tolerances_file() -> Path:

@@ -29,6 +29,7 @@ from hqcert.assess.log import RunLog
 from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, response_type
 from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.modes import axis_mode
+from hqcert.criteria.similarity import AS_FULL_SIZE, load_similarity
 from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
 from hqcert.levels import LEVEL_UNDEFINED
@@ -209,11 +210,12 @@ def run_uncertainty(
             columns = {c.id: _columns(c, tracked[condition.name]) for c in checks if _linear(c)}
             sobol[condition.name] = sobol_study(study, design, spec, columns)
     flown = _sampled_quickness(plan, aircraft, evidence, design, spec, options)
+    similarity = load_similarity(plan.similarity)
     results = {}
     for check in plan.checks:
         if check.id in flown:
             results[check.id] = _quickness_probability(
-                check, library, flown[check.id], design, spec
+                check, library, flown[check.id], design, spec, similarity
             )
             continue
         results[check.id] = _check_probability(
@@ -223,6 +225,7 @@ def run_uncertainty(
             tracked.get(check.condition, {}),
             design,
             spec,
+            similarity,
         )
     for check_id, frame in flown.items():
         metrics[f"quickness-{check_id}"] = frame
@@ -280,24 +283,19 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
     return out
 
 
-def _quickness_probability(check, library, frame, design, spec) -> CheckProbability:
-    """Per sample the worst Level over the attitude changes (undefined if any is undefined)."""
+def _quickness_probability(
+    check, library, frame, design, spec, similarity=AS_FULL_SIZE
+) -> CheckProbability:
+    """Per sample the worst Level over the attitude changes (undefined if any is undefined),
+    judged at full scale (``similarity``)."""
     criterion = library.get(check.criterion)
-    per_change = np.stack(
-        [
-            levels(
-                criterion,
-                {
-                    "attitude_change_min_deg": frame[
-                        f"{check.axis}.{c:g}deg.attitude_change_min_deg"
-                    ],
-                    "quickness_per_s": frame[f"{check.axis}.{c:g}deg.quickness_per_s"],
-                },
-            )
-            for c in check.changes_deg
-        ],
-        axis=1,
-    )
+    quantities = ("attitude_change_min_deg", "quickness_per_s")
+
+    def at_full_scale(change_deg: float) -> dict:
+        columns = {q: frame[f"{check.axis}.{change_deg:g}deg.{q}"].to_numpy() for q in quantities}
+        return similarity.full_scale(columns)
+
+    per_change = np.stack([levels(criterion, at_full_scale(c)) for c in check.changes_deg], axis=1)
     sampled = np.where((per_change == 0).any(axis=1), 0, per_change.max(axis=1)).astype(np.int8)
     stats = level_probabilities(sampled, spec.convergence_half_width)
     at_least = stats.at_least[str(check.required_level)]
@@ -308,12 +306,8 @@ def _quickness_probability(check, library, frame, design, spec) -> CheckProbabil
     source = f"nonlinear model (batched integrator), first {n} samples"
     if held:
         source += f"; held at nominal (not varied by the nonlinear batch): {', '.join(held)}"
-    points = {
-        q: np.concatenate(
-            [frame[f"{check.axis}.{c:g}deg.{q}"].to_numpy() for c in check.changes_deg]
-        )
-        for q in ("attitude_change_min_deg", "quickness_per_s")
-    }
+    full = [at_full_scale(c) for c in check.changes_deg]
+    points = {q: np.concatenate([f[q] for f in full]) for q in quantities}
     return CheckProbability(
         check.id,
         source,
@@ -439,7 +433,10 @@ def _columns(check, tracked: dict[str, int]) -> dict[str, str] | str:
     return {"t_hdot_eq_s": "heave.t_hdot_eq_s", "tau_hdot_eq_s": "heave.tau_hdot_eq_s"}
 
 
-def _check_probability(check, library, frame, tracked, design, spec) -> CheckProbability:
+def _check_probability(
+    check, library, frame, tracked, design, spec, similarity=AS_FULL_SIZE
+) -> CheckProbability:
+    """P(Level) of a linear-model check; the sampled values judged (and kept) at full scale."""
     if not _linear(check):
         why = (
             "identified from flown sweeps: its analytic counterpart carries the probability"
@@ -453,10 +450,12 @@ def _check_probability(check, library, frame, tracked, design, spec) -> CheckPro
         return CheckProbability(check.id, "none", None, None, None, None, (), columns)
     criterion = library.get(check.criterion)
     unstable = frame["unstable"].to_numpy(dtype=bool)
-    values = {
-        q: np.where(unstable, np.nan, frame[columns[q]].to_numpy(dtype=float))
-        for q in criterion.inputs
-    }
+    values = similarity.full_scale(
+        {
+            q: np.where(unstable, np.nan, frame[columns[q]].to_numpy(dtype=float))
+            for q in criterion.inputs
+        }
+    )
     sampled = sampled_levels(criterion, values, unstable)
     stats = level_probabilities(sampled, spec.convergence_half_width, unstable)
     at_least = stats.at_least[str(check.required_level)]

@@ -4,6 +4,7 @@ The HTML report (``id="verdict"``), the top of the PDF, the command line and
 ``results.json → verdict`` all show :attr:`Verdict.lines` of the same :class:`Verdict`:
 
 - the gate result (the exit code: gated checks, gated fidelity cards, gated MHQRM cells);
+- the scale the vehicle was judged at (the plan's similarity rule and N, or as if full size);
 - the MHQRM cells counted by status;
 - the non-gated checks that fall short of their required Level, each named with its reason;
 - the fidelity cards that fail, and those compared with synthetic reference data;
@@ -61,6 +62,9 @@ class Verdict:
         ``illustrative`` boundaries or tolerances, or on ``synthetic`` reference data.
     n_results : int
         Checks plus fidelity cards.
+    scale : str or None
+        The similarity statement: the rule and length scale the metrics were carried to full
+        scale with, or that the vehicle was judged as if full size; None when not recorded.
     """
 
     passed: bool
@@ -72,6 +76,7 @@ class Verdict:
     synthetic_fidelity: tuple[str, ...]
     reliance: dict[str, int]
     n_results: int
+    scale: str | None = None
 
     @property
     def headline(self) -> str:
@@ -83,7 +88,7 @@ class Verdict:
     @property
     def lines(self) -> tuple[str, ...]:
         """The verdict as text lines after the headline (the same in every output)."""
-        out = []
+        out = [] if self.scale is None else [self.scale]
         if self.mhqrm_counts is not None:
             total = sum(self.mhqrm_counts.values())
             parts = [
@@ -134,6 +139,7 @@ class Verdict:
             "synthetic_fidelity": list(self.synthetic_fidelity),
             "reliance": dict(self.reliance),
             "n_results": self.n_results,
+            "scale": self.scale,
         }
 
 
@@ -162,6 +168,7 @@ def build_verdict(results) -> Verdict:
         synthetic_fidelity=tuple(f.id for f in fidelity if f.origin == "synthetic"),
         reliance=reliance,
         n_results=len(checks) + len(fidelity),
+        scale=(getattr(results, "similarity", None) or {}).get("statement"),
     )
 
 

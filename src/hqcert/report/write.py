@@ -111,11 +111,12 @@ def _check_figures(check: CheckResult) -> dict:
             x, y = (np.asarray(samples[q], dtype=float).ravel() for q in (chart["x"], chart["y"]))
             if x.shape == y.shape:
                 cloud = np.column_stack([x, y])
+        scale = " at full scale" if check.similarity else ""
         figures["chart"] = chart_svg(
             [(label, np.asarray(v)) for label, v in chart["boundaries"].items()],
             check.points,
-            x_label=_AXIS_LABELS.get(chart["x"], chart["x"]),
-            y_label=_AXIS_LABELS.get(chart["y"], chart["y"]),
+            x_label=_AXIS_LABELS.get(chart["x"], chart["x"]) + scale,
+            y_label=_AXIS_LABELS.get(chart["y"], chart["y"]) + scale,
             x_max=max(chart["x_range"][1], 1.15 * max(xs)),
             y_max=max(chart["y_range"][1], 1.15 * max(ys)),
             title=check.criterion_id,
@@ -127,7 +128,8 @@ def _check_figures(check: CheckResult) -> dict:
         for quantity, values in samples.items():
             if quantity == "levels":
                 continue
-            nominal = check.values.get(quantity) if isinstance(check.values, dict) else None
+            judged = check.values_full_scale or check.values  # the samples are judged values
+            nominal = judged.get(quantity) if isinstance(judged, dict) else None
             figures["histograms"].append(
                 histogram_svg(
                     quantity,
