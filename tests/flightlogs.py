@@ -149,7 +149,8 @@ def synthetic_roll_sweep_csv(path: Path, *, seed: int = 7, duration_s: float = 9
     rows = np.column_stack(list(frame.values()))
     path.write_text(header + "\n" + "\n".join(",".join(f"{v:.6f}" for v in r) for r in rows))
     Path(f"{path}.yaml").write_text(
-        "notes: 'SYNTHETIC roll-rate sweep of a multirotor, not flight data; known roll "
-        "dynamics with gyro vibration, gusts and drift, written by the hqcert tests'\n"
+        "origin: synthetic\ndescription: 'SYNTHETIC roll-rate sweep of a multirotor, not flight "
+        "data: known roll dynamics with gyro vibration, gusts and drift, written by the hqcert "
+        "tests'\n"
     )
     return path

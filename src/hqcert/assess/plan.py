@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from hqcert.axes import AXES as AXIS_SIGNALS
 from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.criteria.similarity import SimilaritySpec
 from hqcert.mhqrm.confidence import ConfidenceRule
@@ -214,6 +215,28 @@ class FidelityInput(_Frozen):
     duration_s: Annotated[float, Field(gt=0.0, le=120.0)] = 5.0
 
 
+class FlightLogReference(_Frozen):
+    """Flight logs as the reference of a ``frequency_response`` fidelity entry.
+
+    The entry's ``reference`` is the first log (``.csv``, ``.ulg``, ``.bin``); ``records`` are
+    further logs of the same manoeuvre (relative to the plan). ``signals`` maps model signal
+    names to log signals ``name:unit`` (:mod:`hqcert.flightdata`): the axis's pilot input
+    (``d_lon``, ``d_lat``, ``d_ped``, in % of travel) and its attitude (``theta``, ``phi``,
+    ``psi``) or rate (``q``, ``p``, ``r``; integrated to the attitude). The response is identified
+    by :func:`hqcert.flightdata.identify_flight` with ``window_s``, ``band_rad_s``,
+    ``window_lengths_s`` and ``trim``.
+    """
+
+    signals: dict[str, str] = Field(min_length=2, max_length=2)
+    records: tuple[str, ...] = ()
+    window_s: tuple[float, float] | None = None
+    band_rad_s: tuple[Annotated[float, Field(gt=0.0)], Annotated[float, Field(gt=0.0)]] | None = (
+        None
+    )
+    window_lengths_s: tuple[Annotated[float, Field(gt=0.0)], ...] | None = None
+    trim: Literal["mean", "none"] | Annotated[float, Field(gt=0.0)] = "mean"
+
+
 class FidelityEntry(_Frozen):
     """One fidelity test of the model against reference data.
 
@@ -221,8 +244,9 @@ class FidelityEntry(_Frozen):
     CSV/.mat (``kind: time_history``, with the compared model ``signals`` and the nominal
     ``input``), both judged by the CS-FSTD(H) ``test``; or a reference frequency response CSV
     (``kind: frequency_response`` of an ``axis``: omega_rad_s, gain_db, phase_deg, coherence)
-    judged by the Tischler cost and the MUAD envelopes. ``interference`` selects the model
-    configuration under test.
+    judged by the Tischler cost and the MUAD envelopes. A frequency response may instead be
+    identified from flight logs (``log``, :class:`FlightLogReference`). ``interference``
+    selects the model configuration under test.
     """
 
     id: str
@@ -236,6 +260,23 @@ class FidelityEntry(_Frozen):
     gate: bool = True
     signals: tuple[Literal["q", "theta", "p", "phi", "r", "psi"], ...] = ()
     input: FidelityInput | None = None
+    log: FlightLogReference | None = None
+
+    @model_validator(mode="after")
+    def _log_signals(self) -> FidelityEntry:
+        if self.log is None:
+            return self
+        if self.kind != "frequency_response":
+            raise ValueError("log references are read for frequency_response entries only")
+        axis = AXIS_SIGNALS[self.axis or "pitch"]
+        pilot, attitude, rate = axis.pilot_input, axis.attitude, axis.rate
+        names = set(self.log.signals)
+        if pilot not in names or not names & {attitude, rate}:
+            raise ValueError(
+                f"log.signals of a {self.axis} entry map {pilot} and one of {attitude}, {rate}; "
+                f"got {sorted(names)}"
+            )
+        return self
 
     @model_validator(mode="after")
     def _time_history_needs(self) -> FidelityEntry:

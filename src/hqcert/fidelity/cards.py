@@ -298,9 +298,35 @@ def time_history_test(
 COST_ACCEPTABLE = 100.0
 
 
-def load_frequency_reference(path: Path) -> dict[str, np.ndarray]:
+@dataclass(frozen=True, eq=False)
+class FrequencyReference:
+    """A reference (identified) frequency response for a frequency-response card.
+
+    Attributes
+    ----------
+    omega_rad_s : numpy.ndarray
+        Frequencies, positive and increasing [rad/s].
+    gain_db, phase_deg : numpy.ndarray
+        Gain [dB] and continuous phase [deg] of the attitude response to the pilot input.
+    coherence : numpy.ndarray
+        Coherence γ² [-] (weights the cost, defines the compared band).
+    name : str
+        Where it came from (file names), shown on the card.
+    origin : dict or None
+        How it was obtained (e.g. identification settings and records), JSON-able.
+    """
+
+    omega_rad_s: np.ndarray
+    gain_db: np.ndarray
+    phase_deg: np.ndarray
+    coherence: np.ndarray
+    name: str
+    origin: dict | None = None
+
+
+def load_frequency_reference(path: Path) -> FrequencyReference:
     """Reference frequency response: CSV columns ``omega_rad_s``, ``gain_db``, ``phase_deg``,
-    ``coherence`` (an identified response written out)."""
+    ``coherence`` (an identified response written out, e.g. by ``hqcert identify --csv``)."""
     from hqcert.model.files import read_csv_table
 
     frame = read_csv_table(path, columns=["omega_rad_s", "gain_db", "phase_deg", "coherence"])
@@ -309,31 +335,44 @@ def load_frequency_reference(path: Path) -> dict[str, np.ndarray]:
         raise InputError(
             "omega_rad_s must be positive and strictly increasing", file=path, field="omega_rad_s"
         )
-    return {k: frame[k].to_numpy() for k in frame.columns}
+    columns = {k: frame[k].to_numpy() for k in ("gain_db", "phase_deg", "coherence")}
+    return FrequencyReference(omega, **columns, name=path.name)
 
 
 def frequency_test(
-    spec, aircraft: Aircraft, result: TrimResult, reference_path: Path, configuration: str
+    spec,
+    aircraft: Aircraft,
+    result: TrimResult,
+    reference: Path | FrequencyReference,
+    configuration: str,
 ) -> FidelityResult:
     """Mismatch of the linearised model's exact response against a reference (identified)
-    frequency response: Tischler cost J with coherence weighting, and the MUAD envelopes."""
+    frequency response: Tischler cost J with coherence weighting, and the MUAD envelopes.
+
+    ``reference`` is a CSV file (:func:`load_frequency_reference`) or a loaded response (e.g.
+    identified from flight logs by :func:`hqcert.flightdata.fidelity.frequency_reference`).
+    """
     from hqcert.dynamics.linearize import linearize_closed_loop
     from hqcert.fidelity.frequency import mismatch_cost, muad_check
 
-    ref = load_frequency_reference(reference_path)
+    ref = (
+        reference
+        if isinstance(reference, FrequencyReference)
+        else load_frequency_reference(reference)
+    )
     output, pilot = ATTITUDE_AXES[spec.axis]
-    omega = ref["omega_rad_s"]
+    omega = ref.omega_rad_s
     model = linearize_closed_loop(aircraft, result).siso_response(output, pilot)(omega)
-    reference = 10 ** (ref["gain_db"] / 20) * np.exp(1j * np.radians(ref["phase_deg"]))
-    cost = mismatch_cost(omega, model, reference, ref["coherence"])
+    response = 10 ** (ref.gain_db / 20) * np.exp(1j * np.radians(ref.phase_deg))
+    cost = mismatch_cost(omega, model, response, ref.coherence)
     coherent = (omega >= cost.band_rad_s[0]) & (omega <= cost.band_rad_s[1])
-    muad = muad_check(omega[coherent], model[coherent] / reference[coherent])
+    muad = muad_check(omega[coherent], model[coherent] / response[coherent])
     curves = {
         "omega_rad_s": omega.tolist(),
-        "reference_gain_db": ref["gain_db"].tolist(),
-        "reference_phase_deg": ref["phase_deg"].tolist(),
+        "reference_gain_db": ref.gain_db.tolist(),
+        "reference_phase_deg": ref.phase_deg.tolist(),
         "model_gain_db": (20 * np.log10(np.abs(model))).tolist(),
-        "model_phase_deg": (ref["phase_deg"] + np.degrees(np.angle(model / reference))).tolist(),
+        "model_phase_deg": (ref.phase_deg + np.degrees(np.angle(model / response))).tolist(),
     }
     outside = int(np.count_nonzero(~muad.inside))
     checks = (
@@ -371,15 +410,25 @@ def frequency_test(
         "provisional",
         spec.gate,
         checks,
-        {"band_rad_s": list(cost.band_rad_s), "n_points": len(cost.omega_rad_s)},
-        reference_path.name,
+        {"band_rad_s": list(cost.band_rad_s), "n_points": len(cost.omega_rad_s)}
+        | ({} if ref.origin is None else {"reference_origin": ref.origin}),
+        ref.name,
     )
 
 
 def run_fidelity(
-    spec, test: FstdTest | None, aircraft: Aircraft, condition, plan_folder: Path
+    spec,
+    test: FstdTest | None,
+    aircraft: Aircraft,
+    condition,
+    plan_folder: Path,
+    reference: FrequencyReference | None = None,
 ) -> FidelityResult:
-    """Run one fidelity entry of a plan at its flight condition."""
+    """Run one fidelity entry of a plan at its flight condition.
+
+    ``reference``: the reference frequency response when it is not read from the entry's
+    ``reference`` file (a response identified from flight logs).
+    """
     trim_condition = condition.trim_condition()
     interference = spec.interference
     if interference is not None:
@@ -391,7 +440,8 @@ def run_fidelity(
     reference_path = (plan_folder / spec.reference).resolve()
     origin = reference_origin(reference_path)
     if spec.kind == "frequency_response":
-        card = frequency_test(spec, aircraft, result, reference_path, configuration)
+        given = reference_path if reference is None else reference
+        card = frequency_test(spec, aircraft, result, given, configuration)
     else:
         runner = snapshot_test if spec.kind == "snapshot" else time_history_test
         card = runner(spec, test, aircraft, result, reference_path, configuration)

@@ -30,8 +30,10 @@ Units
 -----
 Values are converted to SI: ``deg → rad``, ``deg/s → rad/s``, ``rpm → rad/s``, ``kt → m/s``,
 ``ft/min → m/s``, ``ft → m``; ``rad``, ``rad/s``, ``m/s``, ``m``, ``s`` and ``%`` are kept.
-Any other unit is refused. A unit requested for the model signal (``units`` of
-:func:`load_reference`) must convert to the same SI unit as the data.
+Pilot sticks of autopilot logs become % of travel: ``norm`` (normalised, ±1 = full travel,
+× 100) and ``pwm_us`` (RC pulse width, 500 µs from neutral = full travel, × 0.2; the neutral is
+an offset that trim removal takes away). Any other unit is refused. A unit requested for the
+model signal (``units`` of :func:`load_reference`) must convert to the same SI unit as the data.
 
 Mapping
 -------
@@ -83,6 +85,11 @@ UNITS: dict[str, tuple[str, float]] = {
     "m": ("m", 1.0),
     "ft": ("m", 0.3048),
     "%": ("%", 1.0),
+    # pilot stick of autopilot logs, as % of travel from neutral: normalised (±1 = full travel)
+    # and RC pulse width in µs (500 µs from neutral = full travel, the 1000–2000 µs RC range;
+    # the neutral, 1500 µs, is removed with the trim)
+    "norm": ("%", 100.0),
+    "pwm_us": ("%", 0.2),
 }
 # A gap between samples larger than this multiple of the median step is refused.
 GAP_FACTOR = 3.0

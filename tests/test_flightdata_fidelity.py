@@ -1,0 +1,210 @@
+"""Frequency-response fidelity cards from flight logs (a ULog and a DataFlash log written by the
+tests): the reference aircraft's exact roll response at hover, flown through the roll sweep FTM
+with sensor noise, must give a small Tischler cost and pass; the same log with an extra 60 ms
+delay in the measured response must fail the cost."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from flightlogs import microseconds, write_dataflash, write_ulog
+from hqcert.assess.plan import FidelityEntry
+from hqcert.criteria.ftm_catalogue import load_catalogue
+from hqcert.dynamics.linearize import linearize_closed_loop
+from hqcert.dynamics.trim import TrimCondition, trim
+from hqcert.errors import InputError
+from hqcert.fidelity.cards import frequency_test
+from hqcert.flightdata.fidelity import frequency_reference
+from hqcert.metrics.bandwidth import bandwidth
+from hqcert.metrics.manoeuvres import SWEEP_MARGIN
+
+STEP_S = 0.002  # 500 Hz synthesis grid
+
+
+@pytest.fixture(scope="module")
+def hover(reference_aircraft):
+    result = trim(reference_aircraft, TrimCondition())
+    return result, linearize_closed_loop(reference_aircraft, result).siso_response("phi", "d_lat")
+
+
+def _flown(response, extra_delay_s: float, seed: int = 3):
+    """Stick [%], roll rate [rad/s] and roll angle [rad]: the roll sweep FTM (designed from the
+    model's exact ω_BW and ω180) through ``response`` by exact frequency-domain filtering of a
+    zero-padded record, plus white sensor noise (10 % of each response's RMS)."""
+    expected = bandwidth(response, response_type="acah", band_rad_s=(0.1, 100.0))
+    design = load_catalogue().get("ftm.roll.sweep.hover").input
+    sweep = design.model_copy(
+        update={
+            "duration_s": 40.0,
+            "omega_min_per_omega_bw": SWEEP_MARGIN * design.omega_min_per_omega_bw,
+            "omega_max_per_omega_180": design.omega_max_per_omega_180 / SWEEP_MARGIN,
+        }
+    ).design(design.amplitude_pct[0], expected.omega_bw_rad_s, expected.omega_180_rad_s)
+    t = np.arange(0.0, sweep.end_s + 3.0, STEP_S)
+    stick = sweep.signal(t)
+    n = 2 * t.size
+    omega = 2 * np.pi * np.fft.rfftfreq(n, STEP_S)
+    h = np.zeros(omega.size, complex)
+    h[1:] = response(omega[1:]) * np.exp(-1j * omega[1:] * extra_delay_s)
+    spectrum = np.fft.rfft(stick, n)
+    phi = np.fft.irfft(h * spectrum, n)[: t.size]
+    p = np.fft.irfft(1j * omega * h * spectrum, n)[: t.size]
+    rng = np.random.default_rng(seed)
+    noisy = [x + 0.1 * np.std(x) * rng.standard_normal(t.size) for x in (phi, p)]
+    return t, stick, *noisy, sweep
+
+
+def _logs(folder, flown):
+    t, stick, phi, p, _ = flown
+    fast = slice(None, None, 2)  # 250 Hz
+    slow = slice(None, None, 5)  # 100 Hz
+    ulog = write_ulog(
+        folder / "roll.ulg",
+        {
+            "manual_control_setpoint": (
+                [("float", "roll")],
+                {"timestamp": microseconds(t[slow]) + 10**6, "roll": stick[slow] / 100.0},
+            ),
+            "vehicle_angular_velocity": (
+                [("float", "xyz[0]")],
+                {"timestamp": microseconds(t[fast]) + 10**6, "xyz[0]": p[fast]},
+            ),
+        },
+    )
+    dataflash = write_dataflash(
+        folder / "roll.bin",
+        {
+            "RCIN": (
+                "QI",
+                ["TimeUS", "C1"],
+                {"TimeUS": microseconds(t[slow]), "C1": np.round(1500 + 5 * stick[slow])},
+            ),
+            "ATT": (
+                "Qf",
+                ["TimeUS", "Roll"],
+                {"TimeUS": microseconds(t[fast]), "Roll": np.degrees(phi[fast])},
+            ),
+        },
+    )
+    return ulog, dataflash
+
+
+SIGNALS = {
+    "ulog": {
+        "d_lat": "manual_control_setpoint.roll:norm",
+        "p": "vehicle_angular_velocity.xyz[0]:rad/s",
+    },
+    "dataflash": {"d_lat": "RCIN.C1:pwm_us", "phi": "ATT.Roll:deg"},
+}
+
+
+def _entry(path, kind, sweep):
+    band = (sweep.omega_min_rad_s / SWEEP_MARGIN, SWEEP_MARGIN * sweep.omega_max_rad_s)
+    return FidelityEntry(
+        id=f"roll-sweep-{kind}",
+        condition="hover",
+        kind="frequency_response",
+        axis="roll",
+        reference=path.name,
+        log={"signals": SIGNALS[kind], "band_rad_s": band},
+    )
+
+
+@pytest.mark.parametrize("kind", ["ulog", "dataflash"])
+def test_fidelity_card_from_a_log(reference_aircraft, hover, tmp_path, kind):
+    result, response = hover
+    cards = {}
+    for delay_s in (0.0, 0.06):
+        folder = tmp_path / f"delay{delay_s:g}"
+        folder.mkdir()
+        flown = _flown(response, delay_s)
+        path = dict(zip(("ulog", "dataflash"), _logs(folder, flown), strict=True))[kind]
+        entry = _entry(path, kind, flown[-1])
+        reference = frequency_reference(entry, folder)
+        cards[delay_s] = frequency_test(entry, reference_aircraft, result, reference, "model")
+    same, delayed = cards[0.0], cards[0.06]
+    assert same.passed, same.checks
+    assert same.checks[0].worst_excursion < 10.0  # J of noise alone
+    assert not delayed.checks[0].passed  # 60 ms: J > 100
+    origin = same.alignment["reference_origin"]
+    assert origin["integrated"] is (kind == "ulog")
+    assert same.reference_file == path.name
+
+
+def test_log_signal_of_the_wrong_kind_named(reference_aircraft, hover, tmp_path):
+    flown = _flown(hover[1], 0.0)
+    path = _logs(tmp_path, flown)[1]
+    entry = FidelityEntry(
+        id="x",
+        condition="hover",
+        kind="frequency_response",
+        axis="roll",
+        reference=path.name,
+        log={"signals": {"d_lat": "RCIN.C1:pwm_us", "phi": "ATT.Roll:deg/s"}},
+    )
+    with pytest.raises(
+        InputError, match=re.escape("phi is in rad, but ATT.Roll:deg/s is in rad/s")
+    ):
+        frequency_reference(entry, tmp_path)
+
+
+def test_plan_log_needs_the_axis_signals():
+    with pytest.raises(ValueError, match="map d_lat and one of phi, p"):
+        FidelityEntry(
+            id="x",
+            condition="hover",
+            kind="frequency_response",
+            axis="roll",
+            reference="a.ulg",
+            log={"signals": {"d_lon": "a.b:norm", "q": "c.d:rad/s"}},
+        )
+
+
+def test_plan_fidelity_entry_from_a_log(hover, tmp_path, capsys):
+    """``hqcert fidelity PLAN`` with a frequency_response entry naming a DataFlash log."""
+    from hqcert.cli.main import main
+    from hqcert.resources import data_dir
+
+    flown = _flown(hover[1], 0.0)
+    path = _logs(tmp_path, flown)[1]
+    Path(f"{path}.yaml").write_text(
+        "origin: synthetic\ndescription: model response with sensor noise (test)\n"
+    )
+    sweep = flown[-1]
+    band = [sweep.omega_min_rad_s / SWEEP_MARGIN, SWEEP_MARGIN * sweep.omega_max_rad_s]
+    plan = {
+        "name": "flight-log-card",
+        "model": str(data_dir("models") / "polimi-evtol" / "aircraft.yaml"),
+        "conditions": [{"name": "hover"}],
+        "checks": [
+            {
+                "id": "roll-bandwidth",
+                "metric": "bandwidth",
+                "condition": "hover",
+                "axis": "roll",
+                "criterion": "ads33e.bandwidth.roll.hover.other_mte",
+            }
+        ],
+        "fidelity": [
+            {
+                "id": "roll-sweep-flight",
+                "condition": "hover",
+                "kind": "frequency_response",
+                "axis": "roll",
+                "reference": path.name,
+                "log": {"signals": SIGNALS["dataflash"], "band_rad_s": band},
+            }
+        ],
+    }
+    plan_path = tmp_path / "plan.yaml"
+    plan_path.write_text(yaml.safe_dump(plan))
+    assert main(["fidelity", str(plan_path), "--json"]) == 0
+    (card,) = json.loads(capsys.readouterr().out)
+    assert card["passed"] and card["reference"] == "roll.bin"
+    assert card["alignment"]["reference_origin"]["input"] == "RCIN.C1:pwm_us"
