@@ -126,9 +126,7 @@ def main() -> None:
     print(
         "largest relative difference on those samples: "
         + ", ".join(f"{group} {value:.1e}" for group, value in sorted(worst.items()))
-        + f" (heave: {len(heave_off)} of {args.baseline} samples differ by more than 1e-6: the"
-        " fit objective has two local minima either side of a sample time and the solvers can"
-        " stop in different ones; tests/test_batch_metrics.py checks the batched one is lower)"
+        + f" (heave: {len(heave_off)} of {args.baseline} samples differ by more than 1e-6)"
     )
     print(
         f"memory: peak {peak / 1e6:.0f} MB per batch of {args.batch}; 100,000 samples hold "

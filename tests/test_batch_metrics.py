@@ -11,11 +11,10 @@ from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
-from hqcert.metrics.analytic import heave_from_linear, step_response
+from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics
 from hqcert.metrics.modes import modes
-from hqcert.metrics.time_domain import _first_order_step
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.model.load import load_model
@@ -115,32 +114,16 @@ def test_bandwidth_matches_single_function(case, request):
             assert result.values[f"{axis}.pio_susceptible"][i] == single.pio_susceptible
 
 
-def _fit_cost(model: LinearModel, gain: float, lag: float, delay: float) -> float:
-    t, y = step_response(model, "h_dot", "d_col", duration_s=5.5, dt_s=0.02)
-    fitted = _first_order_step(t[:251], 1.0, gain, lag, delay)[0]
-    return 0.5 * float(np.sum((fitted - y[:251]) ** 2))
-
-
 @pytest.mark.parametrize("case", ["hover", "forward"])
 def test_heave_matches_single_function(case, request):
-    """Equal to 1e-6, except where the per-model fit stops in the other of two local minima
-    that a sample time separates (the sampled objective has a kink at each ``τ = k dt``): there
-    the batched fit must have the strictly lower cost."""
+    """One solver: every sample's fit equals the per-model fit (whose step response comes from
+    the Padé-closed model's matrix exponential, the batch's from its poles and residues)."""
     batch, _, result = request.getfixturevalue(case)
-    different = 0
     for i in range(batch.n_samples):
-        model = batch.model(i)
-        single = heave_from_linear(model)
-        got = {key: result.values[f"heave.{key}"][i] for key in HEAVE_KEYS}
-        if all(_close(got[key], getattr(single, key)) for key in HEAVE_KEYS):
-            continue
-        different += 1
-        ours = _fit_cost(model, got["k_m_s_per_unit"], got["t_hdot_eq_s"], got["tau_hdot_eq_s"])
-        theirs = _fit_cost(model, single.k_m_s_per_unit, single.t_hdot_eq_s, single.tau_hdot_eq_s)
-        assert ours < theirs, (case, i, got, single)
-        kink = round(single.tau_hdot_eq_s / 0.02) * 0.02
-        assert (got["tau_hdot_eq_s"] - kink) * (single.tau_hdot_eq_s - kink) <= 0.0
-    assert different <= 0.1 * batch.n_samples
+        single = heave_from_linear(batch.model(i))
+        for key in HEAVE_KEYS:
+            got = result.values[f"heave.{key}"][i]
+            assert _close(got, getattr(single, key)), (case, i, key, got, single)
 
 
 @pytest.mark.parametrize("case", ["hover", "forward"])

@@ -11,6 +11,7 @@ import pytest
 from hqcert.errors import InputError
 from hqcert.metrics.time_domain import (
     FT_PER_MIN_PER_M_S,
+    _first_order_step,
     achieved_rate,
     attitude_quickness,
     heave_fit,
@@ -104,6 +105,33 @@ def test_heave_fit_with_noise(seed):
     assert fit.t_hdot_eq_s == pytest.approx(lag_s, rel=0.03)
     assert fit.tau_hdot_eq_s == pytest.approx(delay_s, abs=0.01)
     assert fit.r_squared >= 0.97
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_heave_fit_equals_an_independent_least_squares_solver_on_noisy_records(seed):
+    """Variable projection and Levenberg-Marquardt against trust-region least squares on all
+    three parameters (the oracle), on noisy records where the optimum is not the truth."""
+    from oracle_heave import oracle_heave_fit
+
+    rng = np.random.default_rng(100 + seed)
+    gain, lag_s, delay_s = rng.uniform(1.0, 4.0), rng.uniform(0.3, 3.0), rng.uniform(0.0, 0.3)
+    t, h_dot, collective = heave_record(gain, 0.1, lag_s, delay_s)
+    noisy = h_dot + rng.normal(0.0, 0.03 * gain * 0.1, t.size)
+    fit = heave_fit(t, noisy, collective)
+    first, stop = fit.fit_indices
+    response = noisy[first:stop] - fit.trim_h_dot_m_s
+    expected = oracle_heave_fit(t[first:stop] - fit.step_time_s, response, 0.1, 5.0)
+    got = (fit.k_m_s_per_unit, fit.t_hdot_eq_s, fit.tau_hdot_eq_s)
+    time_s = t[first:stop] - fit.step_time_s
+
+    def cost(p):
+        return 0.5 * np.sum((_first_order_step(time_s, 0.1, *p)[0] - response) ** 2)
+
+    # the sampled objective has a kink at every sample time; where the oracle stops at a
+    # different local minimum, ours is the lower one
+    if got != pytest.approx(tuple(expected), rel=1e-6, abs=1e-7):
+        assert cost(got) < cost(expected)
+        assert abs(got[2] / 0.01 - round(got[2] / 0.01)) < 1e-6  # next to a sample time
 
 
 def test_heave_fit_without_a_step():

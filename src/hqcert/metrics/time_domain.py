@@ -27,9 +27,10 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from hqcert.errors import InputError
+from hqcert.metrics import _batch_reasons as R
+from hqcert.metrics._heave_fit import fit_first_order_steps
 from hqcert.validation import finite_float, finite_vector, positive_float
 
 HEAVE_FIT_WINDOW_S = 5.0
@@ -41,8 +42,6 @@ _GRID_RTOL = 1e-6
 _NEGLIGIBLE_RTOL = 1e-12
 _NOISE_FACTOR = 3.0
 _MIN_FIT_POINTS = 4
-_LAG_MIN_S = 1e-6
-_FIT_TOL = 1e-14
 
 
 class _Result:
@@ -332,21 +331,14 @@ def heave_fit(
             trim,
         )
 
-    fit = least_squares(
-        lambda p: _first_order_step(time, amplitude, *p)[0] - response,
-        _heave_guess(time, response, level, amplitude, window),
-        jac=lambda p: _first_order_step(time, amplitude, *p)[1],
-        bounds=([-np.inf, _LAG_MIN_S, 0.0], [np.inf, np.inf, window]),
-        x_scale="jac",
-        ftol=_FIT_TOL,
-        xtol=_FIT_TOL,
-        gtol=_FIT_TOL,
+    p, fun, converged = fit_first_order_steps(
+        time, response[None, :], np.array([level]), amplitude, window
     )
-    if not fit.success:
-        return undefined(f"least-squares fit failed: {fit.message}", t0, amplitude, trim)
-    gain, lag, delay = (float(value) for value in fit.x)
+    if not converged[0]:
+        return undefined(R.REASONS[R.HEAVE_FIT_FAILED], t0, amplitude, trim)
+    gain, lag, delay = (float(value) for value in p[0])
     total = float(np.sum((response - np.mean(response)) ** 2))
-    r_squared = 1.0 - float(np.sum(fit.fun**2)) / total
+    r_squared = 1.0 - float(np.sum(fun[0] ** 2)) / total
     return HeaveFit(
         k_m_s_per_unit=gain,
         t_hdot_eq_s=lag,
@@ -624,18 +616,6 @@ def _first_order_step(
         )
     )
     return value, jacobian
-
-
-def _heave_guess(
-    time_s: np.ndarray, response: np.ndarray, level: float, amplitude: float, window_s: float
-) -> list[float]:
-    """Start values (K, T, τ) from the final level and the 10 % and 63 % crossing times."""
-    rising = np.sign(level) * response
-    t10 = float(time_s[np.argmax(rising >= 0.1 * abs(level))])
-    t63 = float(time_s[np.argmax(rising >= (1.0 - math.exp(-1.0)) * abs(level))])
-    lag = max((t63 - t10) / (1.0 + math.log(0.9)), 0.05 * window_s)
-    delay = min(max(t63 - lag, 0.0), 0.5 * window_s)
-    return [level / amplitude, lag, delay]
 
 
 def _histories(t_s, **signals) -> tuple[np.ndarray, list[np.ndarray]]:
