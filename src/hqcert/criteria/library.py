@@ -884,9 +884,10 @@ def evaluate(
     Returns
     -------
     LevelResult
-        Level 1, 2 or 3 with the margin, or ``level=None`` with the reason: an undefined input,
-        a value outside ``applies_when``, a point worse than the lowest encoded boundary, or a
-        point outside the Level 3 limits (worse than Level 3).
+        Level 1, 2 or 3 (that of :func:`levels` for this one point) with the margin, or
+        ``level=None`` with the reason: an undefined input, a value outside ``applies_when``, a
+        point worse than the lowest encoded boundary, or a point outside the Level 3 limits
+        (worse than Level 3).
 
     Raises
     ------
@@ -919,14 +920,18 @@ def evaluate(
         where = criterion.chart.distances(used[criterion.metric.x], used[criterion.metric.y])
     else:
         where = limits.distances(used)
-    reason = None
-    if where.level is None:
-        reason = (
-            "not Level 1; Level 2/3 boundary not encoded"
-            if where.in_level_1_2 is None
-            else "worse than Level 3: outside the Level 3 limits"
-        )
-    return result(where.level, where.margin_pct, reason)
+    # the Level is that of :func:`levels` (one reading of the boundaries); ``where`` the margin
+    code = int(
+        levels(criterion, {q: np.array([v], dtype=float) for q, v in used.items()}, row=row)[0]
+    )
+    if code in (1, 2, 3):
+        return result(code, where.margin_pct)
+    reason = (
+        "not Level 1; Level 2/3 boundary not encoded"
+        if where.in_level_1_2 is None
+        else "worse than Level 3: outside the Level 3 limits"
+    )
+    return result(None, where.margin_pct, reason)
 
 
 def row_limits(criterion: Criterion, row: str | None = None) -> Limits | None:
