@@ -1,12 +1,19 @@
-"""The installed package finds its bundled data and runs the README's main job from any folder."""
+"""The package built as sdist, then wheel from that sdist, installs in a fresh virtual
+environment, finds its bundled data and runs the README's main job from any folder."""
 
 import json
+import os
 import subprocess
 import sys
+import sysconfig
+import tomllib
+from pathlib import Path
 
 import pytest
 
 from hqcert.resources import data_dir, example_plan
+
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_bundled_data_folders_exist():
@@ -16,18 +23,76 @@ def test_bundled_data_folders_exist():
     assert example_plan().is_file()
 
 
-def test_bundled_example_runs_from_another_folder(tmp_path):
+def test_declared_packages_are_the_source_tree():
+    """pyproject.toml lists every package of src/ (a new one must be added there)."""
+    declared = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
+    found = {
+        ".".join(init.parent.relative_to(ROOT / "src").parts)
+        for init in (ROOT / "src").rglob("__init__.py")
+    }
+    data = {"hqcert.data.models": "models", "hqcert.data.requirements": "requirements"}
+    assert set(declared["packages"]) == found | set(data)
+    assert {k: v for k, v in declared["package-dir"].items() if k} == data
+
+
+#: the environment of the installed package: no source tree on the path
+CLEAN_ENV = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+
+
+def _run(command: list, **kwargs) -> subprocess.CompletedProcess:
+    done = subprocess.run(command, capture_output=True, text=True, env=CLEAN_ENV, **kwargs)
+    assert done.returncode == 0, f"{command}\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
+    return done
+
+
+def _wheel_from_sdist(out: Path) -> Path:
+    """``python -m build --sdist``, then the wheel built from that sdist (not from the tree)."""
+    _run([sys.executable, "-m", "build", "--sdist", "--outdir", str(out), str(ROOT)])
+    (sdist,) = out.glob("hqcert-*.tar.gz")
+    _run([sys.executable, "-m", "build", "--wheel", "--outdir", str(out), str(sdist)])
+    (wheel,) = out.glob("hqcert-*.whl")
+    return wheel
+
+
+def _fresh_venv(folder: Path, wheel: Path) -> Path:
+    """A new virtual environment with the wheel installed; the dependencies are the running
+    interpreter's (a path file, so nothing is downloaded), hqcert itself only the wheel's."""
+    _run([sys.executable, "-m", "venv", str(folder)])
+    python = folder / "bin" / "python"
+    site = _run([str(python), "-c", "import sysconfig; print(sysconfig.get_path('purelib'))"])
+    (Path(site.stdout.strip()) / "shared-dependencies.pth").write_text(
+        sysconfig.get_path("purelib") + "\n"
+    )
+    # --ignore-installed: a development install of hqcert on the shared path is neither used
+    # nor touched
+    pip = [str(python), "-m", "pip", "install", "--no-deps", "--no-index"]
+    _run([*pip, "--ignore-installed", str(wheel)])
+    return folder / "bin"
+
+
+@pytest.mark.slow
+def test_wheel_from_sdist_runs_the_bundled_example(tmp_path):
     """Every check kind at hover and 6 m/s, the Monte Carlo, turbulence, a failure case, the
-    MHQRM matrix and the fidelity cards; exit 0; full report."""
-    done = subprocess.run(
-        [sys.executable, "-m", "hqcert.cli.main", "assess"],
+    MHQRM matrix and the fidelity cards, run by the installed ``hqcert`` from another folder;
+    exit 0; full report."""
+    bin_dir = _fresh_venv(tmp_path / "venv", _wheel_from_sdist(tmp_path / "dist"))
+    where = _run(
+        [str(bin_dir / "python"), "-c", "import hqcert.resources as r; print(r.example_plan())"],
         cwd=tmp_path,
+    )
+    assert Path(where.stdout.strip()).is_relative_to(tmp_path / "venv")  # the wheel's data
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    done = subprocess.run(
+        [str(bin_dir / "hqcert"), "assess", "--quiet"],
+        cwd=run_dir,
+        env=CLEAN_ENV,
         capture_output=True,
         text=True,
         timeout=1200,
     )
     assert done.returncode == 0, done.stdout + done.stderr
-    folder = tmp_path / "reports" / "polimi-evtol-hover"
+    folder = run_dir / "reports" / "polimi-evtol-hover"
     results = json.loads((folder / "results.json").read_text())
     assert {c["metric"] for c in results["checks"]} == {
         "bandwidth",

@@ -35,6 +35,7 @@ import numpy as np
 
 from hqcert.atomic import write_text_atomic
 from hqcert.errors import InputError
+from hqcert.extras import require
 from hqcert.reading import input_file, read_text
 
 CSV_LOAD_COLUMNS = ("time_s", "fx_n", "fy_n", "fz_n", "mx_nm", "my_nm", "mz_nm")
@@ -425,11 +426,7 @@ def write_csv_loads(path: str | Path, history: LoadHistory) -> Path:
 
 # ----------------------------------------------------------------------------- HDF5
 def _h5py():
-    try:
-        import h5py
-    except ImportError:  # pragma: no cover - h5py is optional
-        raise InputError("reading or writing HDF5 load files needs the h5py package") from None
-    return h5py
+    return require("h5py", "reading or writing HDF5 load files")
 
 
 def read_hdf5_loads(path: str | Path, group: str = "/") -> LoadHistory:

@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
 
 from hqcert.errors import InputError
+from hqcert.extras import require
 
 EXECUTORS = ("serial", "process", "dask")
 
@@ -57,8 +58,9 @@ def run_batches(
 
 
 def _dask(func, shared, batches, scheduler, workers):
-    from distributed import Client, LocalCluster
-    from distributed import as_completed as dask_completed
+    distributed = require("distributed", "the Dask executor")
+    Client, LocalCluster = distributed.Client, distributed.LocalCluster
+    dask_completed = distributed.as_completed
 
     cluster = None
     if scheduler is None:

@@ -22,6 +22,7 @@ import pandas as pd
 from hqcert.atomic import write_bytes_atomic, write_text_atomic
 from hqcert.dynamics.trim import TrimResult
 from hqcert.errors import InputError
+from hqcert.extras import require
 from hqcert.metrics.batch import batch_analytic_metrics
 from hqcert.metrics.manoeuvres import sampled_quickness
 from hqcert.model.load import Aircraft
@@ -189,6 +190,7 @@ def run(
     starts = list(range(0, n, batch_size))
     done: dict[int, pd.DataFrame] = {}
     if store is not None:
+        require("pyarrow", "a resumable Monte Carlo store (--resume)")
         done = _resume(store, _manifest(study, design, batch_size, evaluate))
     todo = [(s, (s, design.values[s : s + batch_size])) for s in starts if s not in done]
     bar = None if progress is None else progress(len(starts), len(starts) - len(todo))
