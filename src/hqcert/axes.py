@@ -34,6 +34,9 @@ class Axis:
         return (self.attitude, self.rate)
 
 
+#: The ADS-33E response types of an attitude axis: rate command, attitude command / attitude hold.
+RESPONSE_TYPES = ("rate", "acah")
+
 #: The default bandwidth search band [rad/s] (plan checks, ``hqcert bandwidth``, the engine).
 DEFAULT_BAND_RAD_S = (0.1, 100.0)
 

@@ -6,7 +6,7 @@ import itertools
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, field_validator, model_validator
 
 from hqcert.axes import AXES as AXIS_SIGNALS
 from hqcert.axes import DEFAULT_BAND_RAD_S
@@ -339,6 +339,18 @@ class Plan(_Frozen):
     corridor: CorridorSection | None = None
     similarity: SimilaritySpec | None = None
     settings: Settings = Settings()
+    _file: Path | None = PrivateAttr(default=None)
+
+    @property
+    def file(self) -> Path | None:
+        """The plan file read by :func:`load_plan`; None for a plan built in Python."""
+        return self._file
+
+    @property
+    def folder(self) -> Path:
+        """The folder that the plan's relative paths (``model``, reference data, failure and
+        uncertainty files) start from: the plan file's, or the working directory."""
+        return Path.cwd() if self._file is None else self._file.parent
 
     @model_validator(mode="after")
     def _consistent(self) -> Plan:
@@ -386,6 +398,7 @@ def load_plan(path: str | Path) -> tuple[Plan, Path]:
     """
     file = Path(path)
     plan = validate(Plan, read_yaml(file), file=file)
+    plan._file = file
     if plan.uncertainty_file is not None:
         spec = load_uncertainty(file.parent / plan.uncertainty_file)
         plan = plan.model_copy(update={"uncertainty": spec})

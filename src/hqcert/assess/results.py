@@ -241,6 +241,20 @@ class AssessmentResults:
         of a departure, is the string ``"inf"`` or ``"-inf"``; NaN is null)."""
         return _json_safe(self._document())
 
+    def to_frame(self):
+        """One row per check: ``id``, ``metric``, ``condition``, ``axis``, ``criterion``,
+        ``level``, ``required_level``, ``margin_pct``, ``status``, ``gate``, ``passed``,
+        ``failure``, ``reason`` and one column per metric value (units in the names)."""
+        import pandas as pd
+
+        columns = ("id", "metric", "condition", "axis", "criterion", "level", "required_level")
+        columns += ("margin_pct", "status", "gate", "passed", "failure", "reason")
+        rows = []
+        for check in self.checks:
+            row = {k: v for k, v in check.to_dict().items() if k in columns}
+            rows.append(row | {k: v for k, v in check.values.items() if k not in row})
+        return pd.DataFrame(rows)
+
     def _document(self) -> dict:
         return {
             "schema_version": RESULTS_SCHEMA_VERSION,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -57,6 +58,7 @@ from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
 from hqcert.mhqrm.matrix import MHQRM_FILE
 from hqcert.model.load import Aircraft, load_model
 from hqcert.resources import data_dir
+from hqcert.uncertainty.spec import load_uncertainty
 
 
 def unstable_reason(condition_modes: tuple[Mode, ...]) -> str | None:
@@ -168,21 +170,25 @@ class ConditionEvidence:
 
 
 def run_assessment(
-    plan_path: str | Path,
+    plan_path: str | Path | Plan,
     *,
     samples: int | None = None,
     seed: int | None = None,
     options: RunOptions | None = None,
     criteria: tuple[str | Path, ...] = (),
     batch_size: int | None = None,
+    aircraft: Aircraft | None = None,
+    library: CriteriaLibrary | None = None,
 ) -> AssessmentResults:
     """Run every check of a plan, and its Monte Carlo when the plan specifies uncertainty.
 
-    ``samples``, ``seed`` and ``batch_size`` override the plan's uncertainty specification;
-    ``options`` say where the Monte Carlo runs (executor, workers, saved batches) and how the run
-    talks (``options.log``: a line per stage, the results as decided, progress bars). ``criteria``:
-    criteria files read after the bundled ones and the plan's ``criteria:`` (a known id is
-    replaced, a new one added).
+    ``plan_path`` is the plan file or a :class:`Plan` (whose relative paths start from
+    :attr:`Plan.folder`). ``samples``, ``seed`` and ``batch_size`` override the plan's
+    uncertainty specification; ``options`` say where the Monte Carlo runs (executor, workers,
+    saved batches) and how the run talks (``options.log``: a line per stage, the results as
+    decided, progress bars). ``criteria``: criteria files read after the bundled ones and the
+    plan's ``criteria:`` (a known id is replaced, a new one added). ``aircraft`` replaces the
+    plan's model and ``library`` the whole criteria set.
 
     Raises
     ------
@@ -191,14 +197,23 @@ def run_assessment(
     AnalysisError
         A condition that cannot be trimmed.
     """
-    plan_path = Path(plan_path)
-    plan, model_path = load_plan(plan_path)
+    if isinstance(plan_path, Plan):
+        plan = plan_path
+        if plan.uncertainty is None and plan.uncertainty_file is not None:
+            spec = load_uncertainty(plan.folder / plan.uncertainty_file)
+            plan = plan.model_copy(update={"uncertainty": spec})
+        model_path = (plan.folder / plan.model).resolve()
+    else:
+        plan, model_path = load_plan(plan_path)
+    # the plan's relative paths start from the folder of this path
+    plan_path = plan.folder / f"{plan.name}.yaml" if plan.file is None else Path(plan.file)
     options = options or RunOptions()
     log = options.log
     spec = apply_overrides(plan.uncertainty, samples, seed, batch_size)
     plan = plan.model_copy(update={"uncertainty": spec})
-    user_criteria = [plan_path.parent / f for f in plan.criteria] + [Path(f) for f in criteria]
-    library = load_criteria(overrides=user_criteria)
+    if library is None:
+        user_criteria = [plan_path.parent / f for f in plan.criteria] + [Path(f) for f in criteria]
+        library = load_criteria(overrides=user_criteria)
     for check in plan.checks:
         check_admissible(library.get(check.criterion), plan.strict)
     for case in plan.failures.cases if plan.failures else ():
@@ -211,8 +226,9 @@ def run_assessment(
             raise InputError(
                 f"fidelity test {entry.id} rests on {status} tolerances; strict runs refuse it"
             )
-    aircraft = load_model(model_path)
-    inputs = _inputs(plan, plan_path, model_path, aircraft, library)
+    if aircraft is None:
+        aircraft = load_model(model_path)
+    inputs = _inputs(plan, plan_path, aircraft, library)
     log.stage(
         f"plan {plan.name}: {len(plan.conditions)} conditions, {len(plan.checks)} checks, "
         f"{len(plan.failures.cases) if plan.failures else 0} failure cases, "
@@ -272,12 +288,17 @@ def _corridor(aircraft: Aircraft, section, log: RunLog) -> Corridor:
 
 
 def _inputs(
-    plan: Plan, plan_path: Path, model_path: Path, aircraft: Aircraft, library: CriteriaLibrary
+    plan: Plan, plan_path: Path, aircraft: Aircraft, library: CriteriaLibrary
 ) -> list[InputFile]:
-    """Every file the run reads, with its role."""
+    """Every file the run reads, with its role; a plan built in Python by the SHA-256 of its
+    canonical JSON."""
     folder = plan_path.parent
-    model_folder = model_path if model_path.is_dir() else model_path.parent
-    records = [input_file("plan", plan_path, folder)]
+    model_folder = aircraft.folder
+    if plan.file is None:
+        digest = hashlib.sha256(plan.model_dump_json().encode()).hexdigest()
+        records = [InputFile("plan", f"{plan.name} (in memory)", digest, False)]
+    else:
+        records = [input_file("plan", plan_path, folder)]
     for name in aircraft.file_sha256:
         role = "model" if name.endswith((".yaml", ".yml")) else "model table"
         records.append(input_file(role, model_folder / name, folder))

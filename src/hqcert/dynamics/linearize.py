@@ -17,6 +17,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from hqcert.axes import AXES, response_type
 from hqcert.dynamics.closed_loop import PILOT_INPUTS, PILOT_UNITS, ClosedLoopVehicle
 from hqcert.dynamics.control_laws import COMMANDS, SENSED
 from hqcert.dynamics.trim import TrimCondition, TrimResult, closed_loop_at, trim
@@ -176,6 +177,7 @@ def linearize_closed_loop(
         outputs=tuple(Signal(n, u) for n, u in out_signals),
         internal_delays=delays,
         notes=_notes(result, relative_step),
+        response_types={axis: response_type(laws, axis) for axis in AXES},
     )
     return select(model, states=states, inputs=inputs, outputs=outputs)
 
@@ -210,6 +212,7 @@ def select(model: LinearModel, *, states=None, inputs=None, outputs=None) -> Lin
         tuple(model.outputs[i] for i in keep_y),
         model.internal_delays,
         model.notes,
+        model.response_types,
     )
 
 

@@ -56,7 +56,7 @@ class TrimCondition:
     altitude_m : float
         Altitude for the ISA density [m].
     pitch_deg : float or None
-        Prescribed pitch attitude, the pusher speed being solved. None: level (0 deg) in
+        Prescribed pitch attitude [deg], the pusher speed being solved. None: level (0 deg) in
         forward flight when the aircraft has pushers, solved otherwise.
     solve_pitch : bool
         Solve the pitch attitude with the pusher throttle fixed (multicopter-style flight).
@@ -234,6 +234,24 @@ class TrimResult:
             "residuals": self.residuals,
             "solver": self.solver,
         }
+
+    def to_frame(self):
+        """One row per lift rotor and pusher: ``name``, ``kind``, ``omega_rad_s``, ``rpm``,
+        ``thrust_n``, ``throttle_pct``."""
+        import pandas as pd
+
+        lift = (self.rotor_omega_rad_s, self.rotor_thrust_n, self.rotor_throttle_pct)
+        pusher = (self.pusher_omega_rad_s, self.pusher_thrust_n, self.pusher_throttle_pct)
+        rows = [
+            {"name": n, "kind": kind, "omega_rad_s": float(w), "rpm": float(w * 30 / np.pi)}
+            | {"thrust_n": float(t), "throttle_pct": float(thr)}
+            for kind, names, arrays in (
+                ("lift", self.rotor_names, lift),
+                ("pusher", self.pusher_names, pusher),
+            )
+            for n, w, t, thr in zip(names, *arrays, strict=True)
+        ]
+        return pd.DataFrame(rows)
 
 
 def _body_state(condition: TrimCondition, theta: float, phi: float) -> tuple[np.ndarray, float]:

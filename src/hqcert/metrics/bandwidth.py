@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from hqcert.axes import DEFAULT_BAND_RAD_S
+from hqcert.axes import DEFAULT_BAND_RAD_S, RESPONSE_TYPES
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics._batch_bandwidth import (
@@ -59,7 +59,6 @@ __all__ = [
     "bandwidth",
 ]
 
-RESPONSE_TYPES = ("rate", "acah")
 PHASE_DELAY_METHODS = ("two_point", "fit")
 #: Points of the least-squares phase line of the "fit" phase delay.
 _FIT_POINTS = 1001
@@ -141,6 +140,21 @@ class BandwidthResult:
             "phase_delay_method": self.phase_delay_method,
             "band_rad_s": list(self.band_rad_s),
         }
+
+    def to_frame(self):
+        """The Bode curves: columns ``omega_rad_s``, ``gain_db``, ``phase_deg``."""
+        import pandas as pd
+
+        return pd.DataFrame(
+            {"omega_rad_s": self.omega_rad_s, "gain_db": self.gain_db, "phase_deg": self.phase_deg}
+        )
+
+    def plot(self, ax=None):
+        """Bode curves with ω_BW,phase, ω_BW,gain and ω180 marked; ``ax`` a pair of axes
+        (gain, phase) or None for a new figure. Returns the two axes."""
+        from hqcert import plots
+
+        return plots.bandwidth(self, ax)
 
 
 def bandwidth(

@@ -173,6 +173,33 @@ class IdentifiedResponse:
 
         return response
 
+    def to_frd(self):
+        """The composite response as a python-control ``FrequencyResponseData`` [rad/s]."""
+        import control
+
+        return control.frd(self.response, self.omega_rad_s)
+
+    def to_frame(self):
+        """Columns ``omega_rad_s``, ``gain_db``, ``phase_deg``, ``coherence``,
+        ``random_error`` of the composite response."""
+        import pandas as pd
+
+        return pd.DataFrame(
+            {
+                "omega_rad_s": self.omega_rad_s,
+                "gain_db": self.gain_db,
+                "phase_deg": self.phase_deg,
+                "coherence": self.coherence,
+                "random_error": self.random_error,
+            }
+        )
+
+    def plot(self, ax=None):
+        """Gain, phase and coherence on three axes (``ax`` three axes or None); returns them."""
+        from hqcert import plots
+
+        return plots.identified(self, ax)
+
     def to_dict(self) -> dict:
         """JSON-able dict; non-finite values become None, H is given by gain and phase."""
         return {

@@ -98,6 +98,23 @@ class QuicknessStudy:
             "points": [p.to_dict() for p in self.points],
         }
 
+    def to_frame(self):
+        """One row per manoeuvre: ``target_deg``, ``amplitude_pct`` and the fields of
+        :class:`~hqcert.metrics.time_domain.Quickness` (Q [1/s], peak rate [deg/s], …)."""
+        import pandas as pd
+
+        rows = [
+            {"target_deg": t, "amplitude_pct": a, **p.to_dict()}
+            for t, a, p in zip(self.targets_deg, self.amplitudes_pct, self.points, strict=True)
+        ]
+        return pd.DataFrame(rows)
+
+    def plot(self, ax=None):
+        """Quickness Q [1/s] against the peak attitude change [deg]; returns the axes."""
+        from hqcert import plots
+
+        return plots.quickness(self, ax)
+
 
 def quickness_study(
     aircraft: Aircraft,

@@ -14,6 +14,7 @@ For an eigenvalue ``λ`` [1/s]:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -106,6 +107,50 @@ class Mode:
                 for state, participation in self.dominant_states
             ],
         }
+
+
+@dataclass(frozen=True)
+class ModeSet(Sequence):
+    """The modes of one system, sorted by natural frequency; a sequence of :class:`Mode`.
+
+    Parameters
+    ----------
+    modes : tuple of Mode
+        The modes.
+    """
+
+    modes: tuple[Mode, ...]
+
+    def __len__(self) -> int:
+        return len(self.modes)
+
+    def __getitem__(self, index):
+        return self.modes[index]
+
+    def to_dict(self) -> dict[str, Any]:
+        """``{"modes": [...]}``, each mode as :meth:`Mode.to_dict`."""
+        return {"modes": [m.to_dict() for m in self.modes]}
+
+    def to_frame(self):
+        """One row per mode: ``real``, ``imag`` [1/s], ``omega_n_rad_s``, ``zeta``,
+        ``omega_d_rad_s``, ``period_s``, ``t_half_s``, ``t_double_s`` and ``dominant_states``
+        (text); undefined values are NaN."""
+        import pandas as pd
+
+        rows = []
+        for mode in self.modes:
+            row = mode.to_dict()
+            row["dominant_states"] = ", ".join(f"{n} {p:.2f}" for n, p in mode.dominant_states)
+            rows.append(row)
+        return pd.DataFrame(rows, columns=list(Mode.__dataclass_fields__)).astype(
+            {"zeta": float, "period_s": float, "t_half_s": float, "t_double_s": float}
+        )
+
+    def plot(self, ax=None):
+        """The eigenvalues in the s-plane; returns the matplotlib axes."""
+        from hqcert import plots
+
+        return plots.modes(self, ax)
 
 
 def modes(model: LinearModel | control.StateSpace, *, pade_order: int = 3) -> list[Mode]:

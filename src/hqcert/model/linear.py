@@ -22,11 +22,13 @@ needed (eigenvalues, time simulation).
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 
 import control
 import numpy as np
 
+from hqcert.axes import AXES, RESPONSE_TYPES
 from hqcert.errors import InputError
 from hqcert.validation import PADE_ORDER_RANGE, count
 
@@ -88,6 +90,10 @@ class LinearModel:
         The delay channels, in the order of the extra columns of ``B`` and rows of ``C``.
     notes : str
         Free text carried into reports (where the model came from).
+    response_types : mapping of str to str
+        ADS-33 response type (``"rate"`` or ``"acah"``) of each attitude axis (``"pitch"``,
+        ``"roll"``, ``"yaw"``) a closed-loop model knows from its control laws; empty when
+        unknown (a bare airframe, a model from elsewhere).
     """
 
     name: str
@@ -100,6 +106,7 @@ class LinearModel:
     outputs: tuple[Signal, ...]
     internal_delays: tuple[InternalDelay, ...] = ()
     notes: str = ""
+    response_types: Mapping[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         n, m, p, k = (
@@ -149,6 +156,14 @@ class LinearModel:
                     f"delay_s must be finite and >= 0, got {delay.delay_s}",
                     field=f"internal_delays.{i}.delay_s",
                 )
+        for axis, kind in self.response_types.items():
+            if axis not in AXES or kind not in RESPONSE_TYPES:
+                raise InputError(
+                    f"expected an axis of {tuple(AXES)} mapped to one of {RESPONSE_TYPES}, "
+                    f"got {axis!r}: {kind!r}",
+                    field="response_types",
+                )
+        object.__setattr__(self, "response_types", dict(self.response_types))
 
     # ------------------------------------------------------------------ names
     @property
@@ -221,6 +236,108 @@ class LinearModel:
     def siso_response(self, output: str, input: str) -> ChannelResponse:
         """The exact response of one output to one input, prepared for fast evaluation."""
         return ChannelResponse(self, self.output_index(output), self.input_index(input))
+
+    # ------------------------------------------------------------- python-control
+    @classmethod
+    def from_statespace(
+        cls,
+        system: control.StateSpace,
+        *,
+        delays=None,
+        names: Mapping[str, Sequence[str]] | None = None,
+        units: Mapping[str, Sequence[str]] | None = None,
+        response_types: Mapping[str, str] | None = None,
+        name: str | None = None,
+    ) -> LinearModel:
+        """A linear model of a continuous-time python-control ``StateSpace``.
+
+        Parameters
+        ----------
+        system : control.StateSpace
+            The system (``dt = 0``); its signal labels name the states, inputs and outputs.
+        delays : mapping of str to float or sequence of float, optional
+            Pure input delays [s], by input name or one per input; default none.
+        names : mapping, optional
+            ``{"states": [...], "inputs": [...], "outputs": [...]}`` replacing the labels.
+        units : mapping, optional
+            Units in the same form; default ``"-"``.
+        response_types : mapping of str to str, optional
+            ADS-33 response type (``"rate"``/``"acah"``) per attitude axis.
+        name : str, optional
+            Model name; default the system's.
+
+        Returns
+        -------
+        LinearModel
+            Exact input delays, no internal delays.
+        """
+        if not isinstance(system, control.StateSpace):
+            raise InputError(f"expected a control.StateSpace, got {type(system).__name__}")
+        if not system.isctime():
+            raise InputError("the system must be continuous time (dt = 0)")
+        labels = {
+            "states": list(system.state_labels),
+            "inputs": list(system.input_labels),
+            "outputs": list(system.output_labels),
+        }
+        names = {**labels, **(names or {})}
+        units = units or {}
+        signals = {}
+        for kind, default in labels.items():
+            chosen = list(names[kind])
+            unit = list(units.get(kind, ["-"] * len(default)))
+            if len(chosen) != len(default) or len(unit) != len(default):
+                raise InputError(
+                    f"expected {len(default)} {kind} names and units, got {len(chosen)} and "
+                    f"{len(unit)}",
+                    field=kind,
+                )
+            signals[kind] = list(zip(chosen, unit, strict=True))
+        if delays is None:
+            delay_s = [0.0] * len(signals["inputs"])
+        elif isinstance(delays, Mapping):
+            unknown = sorted(set(delays) - {n for n, _ in signals["inputs"]})
+            if unknown:
+                raise InputError(f"delays of unknown inputs {unknown}", field="delays")
+            delay_s = [float(delays.get(n, 0.0)) for n, _ in signals["inputs"]]
+        else:
+            delay_s = [float(d) for d in delays]
+            if len(delay_s) != len(signals["inputs"]):
+                raise InputError(
+                    f"expected {len(signals['inputs'])} input delays, got {len(delay_s)}",
+                    field="delays",
+                )
+        return cls(
+            name=system.name if name is None else name,
+            A=np.asarray(system.A, dtype=float),
+            B=np.asarray(system.B, dtype=float),
+            C=np.asarray(system.C, dtype=float),
+            D=np.asarray(system.D, dtype=float),
+            states=tuple(Signal(n, u) for n, u in signals["states"]),
+            inputs=tuple(
+                Signal(n, u, d) for (n, u), d in zip(signals["inputs"], delay_s, strict=True)
+            ),
+            outputs=tuple(Signal(n, u) for n, u in signals["outputs"]),
+            response_types=response_types or {},
+        )
+
+    def to_statespace(self, pade_order: int = 3) -> control.StateSpace:
+        """The model as a python-control ``StateSpace``, every delay (input and internal) by a
+        Padé approximant.
+
+        Parameters
+        ----------
+        pade_order : int
+            Order of the Padé approximant of each delay, 1..10.
+
+        Returns
+        -------
+        control.StateSpace
+            Named inputs and outputs; approximant states named ``pade:...``. Its frequency
+            response differs from the exact one (:meth:`frequency_response`) by the Padé error
+            (orders above about 4 of millisecond delays lose accuracy to ill-conditioning).
+        """
+        return self.rational(pade_order, input_delays=True)
 
     # ------------------------------------------------------------- rational form
     def rational(self, pade_order: int = 3, *, input_delays: bool = False) -> control.StateSpace:

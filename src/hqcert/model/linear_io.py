@@ -16,6 +16,10 @@ The YAML format describes a :class:`~hqcert.model.linear.LinearModel` that comes
     C: [[0.0, 1.0], [0.0, 1.0]]                  # n_outputs + n_internal rows
     D: [[0.0, 0.0], [0.0, 0.0]]                  # optional (zeros)
 
+``response_types`` (optional, e.g. ``{pitch: acah, roll: acah, yaw: rate}``) records the ADS-33
+response type of each attitude axis of a closed-loop model (``hqcert linearize`` writes it), so
+that its bandwidth is judged by the right rule.
+
 ``outputs`` and ``C`` go together: give both, or neither (the outputs are then the states,
 ``C = I``; not possible with internal delays, whose rows of ``C`` must be given).
 
@@ -31,7 +35,7 @@ from __future__ import annotations
 
 import io
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import pydantic
@@ -124,6 +128,7 @@ class LinearModelFile(_Strict):
     B: Matrix
     C: Matrix | None = None
     D: Matrix | None = None
+    response_types: dict[Literal["pitch", "roll", "yaw"], Literal["rate", "acah"]] = {}
 
 
 # ----------------------------------------------------------------------------- public API
@@ -163,6 +168,7 @@ def load_linear(path: str | Path) -> LinearModel:
             for key, rows in (("A", spec.A), ("B", spec.B), ("C", spec.C), ("D", spec.D))
         },
         output_names_field="outputs",
+        response_types=spec.response_types,
     )
 
 
@@ -224,6 +230,7 @@ def _assemble(
     internal_delays: list[InternalDelay],
     matrices: dict[str, np.ndarray | None],
     output_names_field: str,
+    response_types: dict[str, str] | None = None,
 ) -> LinearModel:
     """Apply the defaults for the outputs, ``C`` and ``D`` and build the model."""
     a, b, c, d = (matrices[key] for key in ("A", "B", "C", "D"))
@@ -260,6 +267,7 @@ def _assemble(
             tuple(outputs),
             tuple(internal_delays),
             notes,
+            response_types or {},
         )
     except InputError as exc:
         raise InputError(exc.message, file=file, field=exc.field) from None
@@ -281,6 +289,8 @@ def _yaml_document(model: LinearModel) -> dict[str, Any]:
         ]
     for key in ("A", "B", "C", "D"):
         document[key] = getattr(model, key).tolist()
+    if model.response_types:
+        document["response_types"] = dict(model.response_types)
     return document
 
 

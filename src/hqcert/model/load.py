@@ -129,6 +129,11 @@ class Aircraft:
         return self.spec.mass.inertia.tensor()
 
 
+def as_aircraft(aircraft: Aircraft | str | Path) -> Aircraft:
+    """An :class:`Aircraft` as given, or the one :func:`load_model` reads from a path."""
+    return aircraft if isinstance(aircraft, Aircraft) else load_model(aircraft)
+
+
 def load_model(path: str | Path) -> Aircraft:
     """Load ``aircraft.yaml`` (or the folder holding it) and every table it references.
 
