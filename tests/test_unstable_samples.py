@@ -144,3 +144,20 @@ def test_sampled_computation_delay_gives_unstable_aircraft_no_level(tmp_path):
         changed = perturbed(aircraft, {"control_laws.computation_delay_s": float(value)})
         linear = linearize_closed_loop(changed, trim(changed, TrimCondition()))
         assert (unstable_reason(tuple(modes(linear))) is not None) is expected
+
+
+def test_metric_distributions_leave_out_the_diverging_samples():
+    from hqcert.assess.uncertainty import metric_summary
+
+    frame = pd.DataFrame(
+        {
+            "pitch.omega_bw_rad_s": [2.0, 3.0, 4.0, 35.9],
+            "max_real_part_1_s": [-0.1, -0.2, -0.3, 0.92],
+            "unstable": [False, False, False, True],
+        }
+    )
+    out = metric_summary(frame)
+    assert out["pitch.omega_bw_rad_s"]["n_defined"] == 3
+    assert out["pitch.omega_bw_rad_s"]["max"] == 4.0 and out["pitch.omega_bw_rad_s"]["mean"] == 3.0
+    assert out["max_real_part_1_s"]["max"] == 0.92 and out["max_real_part_1_s"]["n_defined"] == 4
+    assert "unstable" not in out

@@ -110,11 +110,7 @@ class UncertaintyResults:
             "parameter_ids": list(self.design.ids),
             "model_error": self.model_error,
             "metrics": {
-                condition: {
-                    c: summary(frame[c].to_numpy(dtype=float))
-                    for c in frame.select_dtypes(include="number", exclude="bool").columns
-                }
-                for condition, frame in self.metrics.items()
+                condition: metric_summary(frame) for condition, frame in self.metrics.items()
             },
             "executor": self.options.executor,
             "sobol_indices": self.sobol,
@@ -237,6 +233,22 @@ def run_uncertainty(
 def _study_line(label: str, model: str, samples: int, batch: int) -> str:
     batches = math.ceil(samples / batch)
     return f"{label} on the {model}: {samples} samples in {batches} batches of {batch}"
+
+
+def metric_summary(frame: pd.DataFrame) -> dict:
+    """Per numeric metric column, :func:`~hqcert.statistics.summary` over the stable samples
+    (the metrics of an unstable closed loop are not meaningful); ``max_real_part_1_s`` over
+    every sample."""
+    unstable = (
+        frame["unstable"].to_numpy(dtype=bool)
+        if "unstable" in frame
+        else np.zeros(len(frame), dtype=bool)
+    )
+    out = {}
+    for column in frame.select_dtypes(include="number", exclude="bool").columns:
+        values = frame[column].to_numpy(dtype=float)
+        out[column] = summary(values if column == "max_real_part_1_s" else values[~unstable])
+    return out
 
 
 def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[str, pd.DataFrame]:
