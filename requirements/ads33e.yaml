@@ -805,6 +805,100 @@ criteria:
       level_1_2:
         zeta: {min: 0.35, status: provisional}
 
+  # s-plane oscillation limits: the eigenvalue (sigma = Re lambda, positive unstable; omega_d =
+  # |Im lambda|) of the axis' least-damped mode against Level regions. Level 1 lies right of the
+  # Level 1/2 line travelled from its upper-left end (left of the zeta ~ 0.35 line above about
+  # 0.5 rad/s, inside the arc of omega_n ~ 0.5 rad/s and the line back to the origin below it);
+  # Level 1 and 2 lie left of the Level 2/3 line sigma = 0.139 rad/s. Each line runs on along its
+  # end segments.
+  - id: ads33e.oscillation.pitch.hover
+    title: Pitch oscillation limits (s-plane), hover/low speed
+    document: ADS-33E-PRF
+    section: >-
+      3.3.2.3 and Figure 7, 'Limits on pitch (roll) oscillations, hover and low speed' (panel of
+      the Level 1/2 line not identified, probably fully attended / UCE 1)
+    source: >-
+      Level 2/3: a public source record of a Bo 105 simulation that read ADS-33E-PRF 3.3.2.3 and
+      Figure 7 (sigma 0.139 rad/s, time to double 5 s), and an independent student digitisation
+      in the GitHub repository YPrencipe/CCHThesis (phugHQ2.mat, commit 6e83c61: sigma
+      0.1379-0.1392 rad/s for omega_d 0-0.80 rad/s). Level 1/2: the same student digitisation
+      (phugHQ1.mat)
+    status: illustrative
+    status_note: >-
+      Level 2/3 boundary sourced (two independent sources): sigma = 0.139 rad/s = ln 2 / 5 s,
+      drawn for omega_d 0-0.8 rad/s and held above. Level 1/2 region illustrative (a student
+      digitisation, panel not named). The assessment gives an unstable closed loop no Level,
+      so points with sigma > 0 are judged only when this criterion is evaluated directly.
+    axis: pitch
+    flight_phase: hover_low_speed
+    mte: any
+    kind: region
+    metric: {name: oscillation, x: sigma_rad_s, y: omega_d_rad_s}
+    region:
+      x_range: [-0.6, 0.3]
+      y_range: [0.0, 1.0]
+      level_1_2:
+        status: illustrative
+        side: right
+        note: >-
+          student digitisation: a zeta ~ 0.34 line above omega_d ~ 0.49 rad/s, an arc of omega_n
+          ~ 0.515 rad/s from sigma -0.18 to +0.10, a line back to the origin
+        points: [[-0.2002, 0.5531], [-0.1761, 0.4853], [-0.1329, 0.4967], [-0.0822, 0.5068],
+                 [-0.0497, 0.5114], [0.0001, 0.5136], [0.0499, 0.5114], [0.0996, 0.5052],
+                 [0.0489, 0.2474], [0.0001, 0.0051]]
+      level_2_3:
+        status: sourced
+        side: left
+        note: sigma = 0.139 rad/s (time to double amplitude 5 s)
+        points: [[0.139, 0.0], [0.139, 0.8]]
+
+  # s-plane oscillation limits: the eigenvalue (sigma = Re lambda, positive unstable; omega_d =
+  # |Im lambda|) of the axis' least-damped mode against Level regions. Level 1 lies right of the
+  # Level 1/2 line travelled from its upper-left end (left of the zeta ~ 0.35 line above about
+  # 0.5 rad/s, inside the arc of omega_n ~ 0.5 rad/s and the line back to the origin below it);
+  # Level 1 and 2 lie left of the Level 2/3 line sigma = 0.139 rad/s. Each line runs on along its
+  # end segments.
+  - id: ads33e.oscillation.roll.hover
+    title: Roll oscillation limits (s-plane), hover/low speed
+    document: ADS-33E-PRF
+    section: >-
+      3.3.2.3 and Figure 7, 'Limits on pitch (roll) oscillations, hover and low speed' (panel of
+      the Level 1/2 line not identified, probably fully attended / UCE 1)
+    source: >-
+      Level 2/3: a public source record of a Bo 105 simulation that read ADS-33E-PRF 3.3.2.3 and
+      Figure 7 (sigma 0.139 rad/s, time to double 5 s), and an independent student digitisation
+      in the GitHub repository YPrencipe/CCHThesis (phugHQ2.mat, commit 6e83c61: sigma
+      0.1379-0.1392 rad/s for omega_d 0-0.80 rad/s). Level 1/2: the same student digitisation
+      (phugHQ1.mat)
+    status: illustrative
+    status_note: >-
+      Level 2/3 boundary sourced (two independent sources): sigma = 0.139 rad/s = ln 2 / 5 s,
+      drawn for omega_d 0-0.8 rad/s and held above. Level 1/2 region illustrative (a student
+      digitisation, panel not named). The assessment gives an unstable closed loop no Level,
+      so points with sigma > 0 are judged only when this criterion is evaluated directly.
+    axis: roll
+    flight_phase: hover_low_speed
+    mte: any
+    kind: region
+    metric: {name: oscillation, x: sigma_rad_s, y: omega_d_rad_s}
+    region:
+      x_range: [-0.6, 0.3]
+      y_range: [0.0, 1.0]
+      level_1_2:
+        status: illustrative
+        side: right
+        note: >-
+          student digitisation: a zeta ~ 0.34 line above omega_d ~ 0.49 rad/s, an arc of omega_n
+          ~ 0.515 rad/s from sigma -0.18 to +0.10, a line back to the origin
+        points: [[-0.2002, 0.5531], [-0.1761, 0.4853], [-0.1329, 0.4967], [-0.0822, 0.5068],
+                 [-0.0497, 0.5114], [0.0001, 0.5136], [0.0499, 0.5114], [0.0996, 0.5052],
+                 [0.0489, 0.2474], [0.0001, 0.0051]]
+      level_2_3:
+        status: sourced
+        side: left
+        note: sigma = 0.139 rad/s (time to double amplitude 5 s)
+        points: [[0.139, 0.0], [0.139, 0.8]]
+
   - id: ads33e.mid_term.yaw.hover
     title: Yaw mid-term response damping, hover/low speed
     document: ADS-33E-PRF

@@ -69,6 +69,8 @@ OTHER_IDS = {
     "ads33e.mid_term.pitch.hover",
     "ads33e.mid_term.roll.hover",
     "ads33e.mid_term.yaw.hover",
+    "ads33e.oscillation.pitch.hover",
+    "ads33e.oscillation.roll.hover",
     "ads33e.heave.hover",
     "ads33e.coupling.pitch_to_roll.hover.tracking",
     "ads33e.coupling.roll_to_pitch.hover.tracking",

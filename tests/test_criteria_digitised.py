@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from matplotlib.path import Path as MplPath
 
 from hqcert.criteria.library import evaluate, levels, load_criteria
 from hqcert.resources import data_dir
@@ -71,9 +72,73 @@ def test_chart_boundary_is_the_digitisation_vertex_by_vertex(library, boundary_i
     assert criterion.axis == digitised["axis"]
 
 
-def test_every_digitised_chart_boundary_is_encoded():
-    charts = {b for b in BOUNDARIES if "oscillation" not in b and "heave" not in b}
-    assert charts == set(CHART_BOUNDARIES)
+# s-plane oscillation limits: one figure, encoded for pitch and for roll
+REGION_BOUNDARIES = {
+    "hover_pitch_roll_oscillation_L1_L2": "level_1_2",
+    "hover_pitch_roll_oscillation_L2_L3": "level_2_3",
+}
+OSCILLATION = ("ads33e.oscillation.pitch.hover", "ads33e.oscillation.roll.hover")
+
+
+def test_every_digitised_boundary_is_encoded():
+    heave = {"hover_heave_height_response_L1_L2", "hover_heave_height_response_L2_L3"}
+    assert set(BOUNDARIES) == set(CHART_BOUNDARIES) | set(REGION_BOUNDARIES) | heave
+
+
+@pytest.mark.parametrize("criterion_id", OSCILLATION)
+@pytest.mark.parametrize("boundary_id", sorted(REGION_BOUNDARIES))
+def test_oscillation_region_is_the_digitisation_vertex_by_vertex(
+    library, criterion_id, boundary_id
+):
+    digitised = BOUNDARIES[boundary_id]
+    criterion = library.get(criterion_id)
+    boundary = getattr(criterion.region, REGION_BOUNDARIES[boundary_id])
+    assert [list(p) for p in boundary.points] == digitised["vertices"]
+    assert boundary.status == digitised["status"]
+    assert (criterion.kind, criterion.metric.x, criterion.metric.y) == (
+        "region",
+        "sigma_rad_s",
+        "omega_d_rad_s",
+    )
+    assert criterion.axis in digitised["axis"]  # "pitch_roll"
+    assert criterion.status == "illustrative"  # the weakest: the Level 1/2 region
+
+
+def _far_polygon(points: np.ndarray, closing: list) -> Path:
+    """An independent closed polygon of a line: its ends extended 100 units along the end
+    segments, closed through the given far corners (matplotlib's point-in-polygon)."""
+    start = points[0] + 100 * (points[0] - points[1]) / np.linalg.norm(points[0] - points[1])
+    end = points[-1] + 100 * (points[-1] - points[-2]) / np.linalg.norm(points[-1] - points[-2])
+    return MplPath(np.vstack([start, points, end, closing]))
+
+
+@pytest.mark.parametrize("criterion_id", OSCILLATION)
+def test_levels_either_side_of_the_oscillation_lines(library, criterion_id):
+    criterion = library.get(criterion_id)
+    plane = criterion.region
+    level_1 = np.asarray(plane.level_1_2.points)
+    # Level 1 lies left of (inside) the line that ends below the origin: close it far left
+    polygon = _far_polygon(level_1, [[-500.0, -500.0], [-500.0, 500.0]])
+    probes = []
+    for points in (level_1, np.asarray(plane.level_2_3.points)):
+        steps = points[1:] - points[:-1]
+        normals = (
+            np.column_stack([-steps[:, 1], steps[:, 0]]) / np.linalg.norm(steps, axis=1)[:, None]
+        )
+        middles = (points[1:] + points[:-1]) / 2
+        offset = 1e-3 * normals * plane.spans
+        probes += [middles + offset, middles - offset]
+    probes = np.vstack(probes)
+    in_1 = polygon.contains_points(probes)
+    in_2 = probes[:, 0] <= 0.139
+    expected = np.where(in_1, 1, np.where(in_2, 2, 3))
+    assert set(expected) == {1, 2, 3}
+    inputs = {"sigma_rad_s": probes[:, 0], "omega_d_rad_s": probes[:, 1]}
+    assert np.array_equal(levels(criterion, inputs), expected)
+    scalar = [evaluate(criterion, {"sigma_rad_s": x, "omega_d_rad_s": y}).level for x, y in probes]
+    assert scalar == expected.tolist()
+    # the sourced Level 2/3 limit: time to double amplitude 5 s
+    assert plane.level_2_3.points[0][0] == pytest.approx(np.log(2) / 5, abs=5e-4)
 
 
 @pytest.mark.parametrize("criterion_id", CHARTS)

@@ -234,3 +234,24 @@ def test_full_scale_example_judges_every_check_at_full_scale():
         criterion = library.get(check.criterion_id)
         assert check.level == evaluate(criterion, check.values_full_scale, row=row).level
     assert results.gated_failures == ["roll-control-power-hover"]
+
+
+def test_oscillation_region_reads_the_axis_mode_at_full_scale(tmp_path):
+    check = {
+        "id": "pitch-oscillation-hover",
+        "metric": "damping",
+        "condition": "hover",
+        "axis": "pitch",
+        "criterion": "ads33e.oscillation.pitch.hover",
+        "gate": False,
+    }
+    plain, scaled = _assess_both(tmp_path, [check])
+    before, after = plain["checks"][0], scaled["checks"][0]
+    mode = before["metric_detail"]["mode"]
+    assert before["values"] == {"sigma_rad_s": mode["real"], "omega_d_rad_s": abs(mode["imag"])}
+    assert after["values_full_scale"] == {
+        "sigma_rad_s": mode["real"] / 2,
+        "omega_d_rad_s": abs(mode["imag"]) / 2,
+    }
+    assert after["level"] == _judged_at(after)
+    assert before["level"] == _judged_at({**before, "values_full_scale": before["values"]})

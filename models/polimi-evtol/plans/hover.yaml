@@ -60,6 +60,11 @@ checks:
      criterion: ads33e.mid_term.roll.hover}
   - {id: yaw-damping-hover, metric: damping, condition: hover, axis: yaw,
      criterion: ads33e.mid_term.yaw.hover}
+  # the s-plane oscillation limits on the same modes (Level 1/2 region illustrative: not gated)
+  - {id: pitch-oscillation-hover, metric: damping, condition: hover, axis: pitch,
+     criterion: ads33e.oscillation.pitch.hover, gate: false}
+  - {id: roll-oscillation-hover, metric: damping, condition: hover, axis: roll,
+     criterion: ads33e.oscillation.roll.hover, gate: false}
   - {id: heave-hover, metric: heave, condition: hover, criterion: ads33e.heave.hover}
   - {id: pitch-to-roll-coupling-hover, metric: coupling, condition: hover,
      direction: pitch_to_roll, criterion: ads33e.coupling.pitch_to_roll.hover.tracking}

@@ -502,7 +502,12 @@ def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> 
             mode, why = _subsidence(evidence.modes, check.axis, why)
         values = dict.fromkeys(criterion.inputs)
         if mode is not None:
-            values = {"zeta": mode.zeta, "omega_n_rad_s": mode.omega_n_rad_s}
+            values = {
+                "zeta": mode.zeta,
+                "omega_n_rad_s": mode.omega_n_rad_s,
+                "sigma_rad_s": mode.real,
+                "omega_d_rad_s": abs(mode.imag),
+            }
             values = {k: values[k] for k in criterion.inputs}
         detail = {"mode": None if mode is None else mode.to_dict(), "selection": why}
         level = judge(values)

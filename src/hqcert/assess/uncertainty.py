@@ -432,6 +432,10 @@ def _response_types(aircraft) -> dict[str, str]:
     return {axis: response_type(laws, axis) for axis in ATTITUDE_AXES}
 
 
+# omega_d of an s-plane region is the damped frequency |Im lambda| of the tracked eigenvalue
+_COLUMN_TRANSFORM = {"omega_d_rad_s": np.abs}
+
+
 def _columns(check, tracked: dict[str, int]) -> dict[str, str] | str:
     """Criterion input → metric column, or the reason the check is not sampled."""
     if check.metric == "bandwidth":
@@ -441,7 +445,12 @@ def _columns(check, tracked: dict[str, int]) -> dict[str, str] | str:
         if check.id not in tracked:
             return "no nominal mode of the axis to follow through the samples"
         i = tracked[check.id]
-        return {"zeta": f"mode.{i}.zeta", "omega_n_rad_s": f"mode.{i}.omega_n_rad_s"}
+        return {
+            "zeta": f"mode.{i}.zeta",
+            "omega_n_rad_s": f"mode.{i}.omega_n_rad_s",
+            "sigma_rad_s": f"mode.{i}.real_1_s",
+            "omega_d_rad_s": f"mode.{i}.imag_rad_s",
+        }
     return {"t_hdot_eq_s": "heave.t_hdot_eq_s", "tau_hdot_eq_s": "heave.tau_hdot_eq_s"}
 
 
@@ -464,7 +473,11 @@ def _check_probability(
     unstable = frame["unstable"].to_numpy(dtype=bool)
     values = similarity.full_scale(
         {
-            q: np.where(unstable, np.nan, frame[columns[q]].to_numpy(dtype=float))
+            q: np.where(
+                unstable,
+                np.nan,
+                _COLUMN_TRANSFORM.get(q, np.asarray)(frame[columns[q]].to_numpy(float)),
+            )
             for q in criterion.inputs
         }
     )

@@ -12,6 +12,10 @@ of three kinds:
     ``better: above`` (quickness): ``x`` increases, the edge is held level beyond both ends and
     the region is above it; where the chart ends in ``x`` is set by the criterion's
     ``applies_when``.
+``region``
+    A point ``(x, y)`` of a plane (the s-plane of a mode: ``x = sigma_rad_s``, the real part,
+    ``y = omega_d_rad_s``, the damped frequency) against Level regions, each the side ``side``
+    of a polyline that runs on along its end segments.
 ``threshold``
     Scalar limits (``min``, ``max`` or both, a range) per quantity; a Level needs every limit of
     its boundary.
@@ -71,7 +75,14 @@ _CAVEATS: dict[str, str] = {
     "illustrative": "illustrative boundary, not a regulatory value",
     "provisional": "provisional boundary: single secondary source, verify against the standard",
 }
-_BLOCKS: dict[str, str] = {"chart": "chart", "threshold": "limits", "table": "table"}
+_BLOCKS: dict[str, str] = {
+    "chart": "chart",
+    "region": "region",
+    "threshold": "limits",
+    "table": "table",
+}
+# Kinds whose metric is a point (x, y) of a plane.
+_PLANAR = ("chart", "region")
 # The bundled criteria files that load_criteria() reads by default, in order.
 REQUIREMENTS_FILES = ("ads33e.yaml", "mil-f-8785c.yaml", "applicant-assumptions.yaml")
 
@@ -413,7 +424,55 @@ def _check_monotone(points: tuple[tuple[float, float], ...], better: str) -> Non
             )
 
 
-class Chart(_Frozen):
+class _Plane(_Frozen):
+    """Level regions of a point ``(x, y)``: what charts and s-plane regions share.
+
+    ``x_range`` and ``y_range`` are the figure's extents; their spans scale the distances of the
+    design margin. Subclasses give ``level_1_2``, ``level_2_3`` (optional) and :meth:`region`.
+    """
+
+    x_range: tuple[FiniteFloat, FiniteFloat]
+    y_range: tuple[FiniteFloat, FiniteFloat]
+
+    @field_validator("x_range", "y_range")
+    @classmethod
+    def _increasing(cls, extent: tuple[float, float]):
+        if extent[1] <= extent[0]:
+            raise ValueError(f"range must increase, got {list(extent)}")
+        return extent
+
+    @property
+    def spans(self) -> np.ndarray:
+        """Figure spans ``(x, y)`` in its units."""
+        return np.array([self.x_range[1] - self.x_range[0], self.y_range[1] - self.y_range[0]])
+
+    @property
+    def statuses(self) -> list[str]:
+        """Statuses of every boundary."""
+        return [b.status for b in (self.level_1_2, self.level_2_3) if b is not None]
+
+    def region(self, boundary: Boundary) -> Region:
+        """The region of ``boundary`` (given by the subclass)."""
+        raise NotImplementedError
+
+    def _check_nested(self) -> None:
+        if self.level_2_3 is not None:
+            _check_inside(self.region(self.level_1_2), self.region(self.level_2_3))
+
+    def inside(self, boundary: Boundary, x, y) -> np.ndarray:
+        """Whether each point ``(x, y)`` lies in the region of ``boundary`` (edge included)."""
+        return self.region(boundary).contains(x, y)
+
+    def distances(self, x: float, y: float) -> Distances:
+        """Membership and signed distances (in figure spans) of ``(x, y)`` for both boundaries."""
+        inside_1, s_1 = self.region(self.level_1_2).signed_distance(x, y)
+        if self.level_2_3 is None:
+            return Distances(bool(inside_1), float(s_1))
+        inside_2, s_2 = self.region(self.level_2_3).signed_distance(x, y)
+        return Distances(bool(inside_1), float(s_1), bool(inside_2), float(s_2))
+
+
+class Chart(_Plane):
     """Level boundaries on a two-dimensional chart.
 
     Parameters
@@ -431,17 +490,8 @@ class Chart(_Frozen):
     """
 
     better: Literal["below", "above"]
-    x_range: tuple[FiniteFloat, FiniteFloat]
-    y_range: tuple[FiniteFloat, FiniteFloat]
     level_1_2: Boundary
     level_2_3: Boundary | None = None
-
-    @field_validator("x_range", "y_range")
-    @classmethod
-    def _increasing(cls, extent: tuple[float, float]):
-        if extent[1] <= extent[0]:
-            raise ValueError(f"range must increase, got {list(extent)}")
-        return extent
 
     @model_validator(mode="after")
     def _boundaries_fit(self) -> Chart:
@@ -452,19 +502,8 @@ class Chart(_Frozen):
                     _check_monotone(boundary.points, self.better)
                 except ValueError as exc:
                     raise ValueError(f"{name}: {exc}") from None
-        if self.level_2_3 is not None:
-            _check_inside(self.region(self.level_1_2), self.region(self.level_2_3))
+        self._check_nested()
         return self
-
-    @property
-    def spans(self) -> np.ndarray:
-        """Chart spans ``(x, y)`` in chart units."""
-        return np.array([self.x_range[1] - self.x_range[0], self.y_range[1] - self.y_range[0]])
-
-    @property
-    def statuses(self) -> list[str]:
-        """Statuses of every boundary."""
-        return [b.status for b in (self.level_1_2, self.level_2_3) if b is not None]
 
     def region(self, boundary: Boundary) -> Region:
         """The region of ``boundary``, distances in chart spans."""
@@ -477,17 +516,53 @@ class Chart(_Frozen):
             scale=tuple(self.spans),
         )
 
-    def inside(self, boundary: Boundary, x, y) -> np.ndarray:
-        """Whether each point ``(x, y)`` lies in the region of ``boundary`` (edge included)."""
-        return self.region(boundary).contains(x, y)
 
-    def distances(self, x: float, y: float) -> Distances:
-        """Membership and signed distances (in chart spans) of ``(x, y)`` for both boundaries."""
-        inside_1, s_1 = self.region(self.level_1_2).signed_distance(x, y)
-        if self.level_2_3 is None:
-            return Distances(bool(inside_1), float(s_1))
-        inside_2, s_2 = self.region(self.level_2_3).signed_distance(x, y)
-        return Distances(bool(inside_1), float(s_1), bool(inside_2), float(s_2))
+class RegionBoundary(Boundary):
+    """A region boundary: a polyline whose ends run on along its end segments.
+
+    Parameters
+    ----------
+    side : {"right", "left"}
+        Which side of the direction of travel along the vertices the better Level lies on.
+    """
+
+    side: Literal["right", "left"]
+
+
+class PlaneRegions(_Plane):
+    """Level regions of a plane, e.g. the s-plane of a mode (``x = sigma``, ``y = omega_d``).
+
+    Each boundary is a polyline extended at both ends along its end segments; its region is the
+    side ``side`` of it.
+
+    Parameters
+    ----------
+    x_range, y_range : (float, float)
+        Extents of the figure; their spans scale the distances of the design margin.
+    level_1_2 : RegionBoundary
+        Level 1/2 boundary.
+    level_2_3 : RegionBoundary, optional
+        Level 2/3 boundary; ``None`` when not encoded.
+    """
+
+    level_1_2: RegionBoundary
+    level_2_3: RegionBoundary | None = None
+
+    @model_validator(mode="after")
+    def _nested(self) -> PlaneRegions:
+        self._check_nested()
+        return self
+
+    def region(self, boundary: RegionBoundary) -> Region:
+        """The region of ``boundary``, distances in figure spans."""
+        points = np.asarray(boundary.points, dtype=float)
+        return Region(
+            points,
+            start_direction=tuple(points[0] - points[1]),
+            end_direction=tuple(points[-1] - points[-2]),
+            side=boundary.side,
+            scale=tuple(self.spans),
+        )
 
 
 # Digitised Level 1/2 and Level 2/3 lines drawn on one chart may cross by the digitising error
@@ -571,13 +646,13 @@ class Criterion(_Frozen):
         MIL-F-8785C flight phase categories the criterion applies to (A: rapid manoeuvring and
         precision tracking, B: gradual manoeuvres, C: terminal); empty for criteria that are not
         split by category.
-    kind : {"chart", "threshold", "table"}
-        Which of ``chart``, ``limits`` or ``table`` holds the boundaries.
+    kind : {"chart", "region", "threshold", "table"}
+        Which of ``chart``, ``region``, ``limits`` or ``table`` holds the boundaries.
     metric : Metric
         Quantities read.
     applies_when : dict of str to Range
         Ranges of input quantities outside which the criterion gives no Level.
-    chart, limits, table : optional
+    chart, region, limits, table : optional
         The boundaries, the one named by ``kind``.
     """
 
@@ -592,10 +667,11 @@ class Criterion(_Frozen):
     flight_phase: Literal["hover_low_speed", "forward_flight"]
     mte: Literal["tracking", "all_other", "any"]
     categories: tuple[Literal["A", "B", "C"], ...] = ()
-    kind: Literal["chart", "threshold", "table"]
+    kind: Literal["chart", "region", "threshold", "table"]
     metric: Metric
     applies_when: dict[Quantity, Range] = {}
     chart: Chart | None = None
+    region: PlaneRegions | None = None
     limits: Limits | None = None
     table: Table | None = None
 
@@ -612,16 +688,16 @@ class Criterion(_Frozen):
             if (getattr(self, block) is not None) != (kind == self.kind):
                 verb = "needs" if kind == self.kind else "must not have"
                 raise ValueError(f"kind {self.kind!r} {verb} a {block!r} block")
-        if (self.kind == "chart") != (self.metric.x is not None):
-            shape = "x and y" if self.kind == "chart" else "quantities"
+        if (self.kind in _PLANAR) != (self.metric.x is not None):
+            shape = "x and y" if self.kind in _PLANAR else "quantities"
             raise ValueError(f"metric: kind {self.kind!r} needs {shape}")
         inputs = set(self.metric.inputs)
         used = set(self.applies_when)
-        if self.kind != "chart":
+        if self.kind not in _PLANAR:
             used |= self.boundaries.quantities
         if used - inputs:
             raise ValueError(f"quantities {sorted(used - inputs)} are not metric inputs")
-        if self.kind != "chart" and inputs - used:
+        if self.kind not in _PLANAR and inputs - used:
             raise ValueError(f"metric quantities {sorted(inputs - used)} are not limited")
         weakest = min(self.boundaries.statuses, key=_STATUS_STRENGTH.get)
         if self.status != weakest:
@@ -631,7 +707,12 @@ class Criterion(_Frozen):
         return self
 
     @property
-    def boundaries(self) -> Chart | Limits | Table:
+    def plane(self) -> Chart | PlaneRegions | None:
+        """The Level regions of a point ``(x, y)`` (chart and region kinds), else None."""
+        return self.chart if self.chart is not None else self.region
+
+    @property
+    def boundaries(self) -> Chart | PlaneRegions | Limits | Table:
         """The block named by ``kind``: ``chart``, ``limits`` or ``table``."""
         return getattr(self, _BLOCKS[self.kind])
 
@@ -908,7 +989,7 @@ def evaluate(
     undefined = [
         q
         for q, v in used.items()
-        if v is None or math.isnan(v) or (criterion.chart is not None and math.isinf(v))
+        if v is None or math.isnan(v) or (criterion.plane is not None and math.isinf(v))
     ]
     if undefined:
         return result(None, None, f"input undefined: {', '.join(undefined)}")
@@ -916,8 +997,8 @@ def evaluate(
         if not extent.contains(used[quantity]):
             outside = f"{quantity} = {used[quantity]:g}, encoded for {_range_text(extent)}"
             return result(None, None, f"outside the criterion's range: {outside}")
-    if criterion.chart is not None:
-        where = criterion.chart.distances(used[criterion.metric.x], used[criterion.metric.y])
+    if criterion.plane is not None:
+        where = criterion.plane.distances(used[criterion.metric.x], used[criterion.metric.y])
     else:
         where = limits.distances(used)
     # the Level is that of :func:`levels` (one reading of the boundaries); ``where`` the margin
@@ -992,7 +1073,7 @@ def levels(
     shape = np.broadcast_shapes(*(v.shape for v in used.values()))
     undefined = np.zeros(shape, dtype=bool)
     for v in used.values():
-        undefined |= np.isnan(v) | (criterion.chart is not None and np.isinf(v))
+        undefined |= np.isnan(v) | (criterion.plane is not None and np.isinf(v))
     for quantity, extent in criterion.applies_when.items():
         v = used[quantity]
         if extent.min is not None:
@@ -1000,8 +1081,8 @@ def levels(
         if extent.max is not None:
             undefined |= v > extent.max
     with np.errstate(invalid="ignore"):
-        if criterion.chart is not None:
-            chart = criterion.chart
+        if criterion.plane is not None:
+            chart = criterion.plane
             x, y = used[criterion.metric.x], used[criterion.metric.y]
 
             def inside(boundary: Boundary | None):
