@@ -397,3 +397,14 @@ def test_bad_windows_and_options():
     assert result.window_lengths_s == pytest.approx((15.0, 30.0))
     with pytest.raises(InputError, match="omega_list"):
         check_band(result, [float("nan")])
+
+
+def test_coherent_band_is_the_longest_coherent_run_lowest_on_a_tie():
+    from hqcert.metrics.identification import coherent_band
+
+    omega = np.arange(1.0, 11.0)
+    gamma2 = np.array([0.7, 0.7, 0.2, 0.9, 0.9, 0.9, 0.1, 0.8, 0.8, 0.8])
+    assert coherent_band(omega, gamma2, 0.6) == ((4.0, 6.0), None, 3)  # tie: the lower run
+    assert coherent_band(omega, gamma2, 0.85) == ((4.0, 6.0), None, 3)
+    band, reason, start = coherent_band(omega, gamma2, 0.95)
+    assert band is None and start == 0 and "highest 0.9" in reason

@@ -45,6 +45,7 @@ import numpy as np
 
 from hqcert.criteria.library import Status
 from hqcert.errors import InputError
+from hqcert.metrics.identification import COHERENCE_MIN, coherent_band
 from hqcert.validation import finite_float
 
 _STRENGTH: dict[str, int] = {"illustrative": 0, "provisional": 1, "sourced": 2}
@@ -127,8 +128,6 @@ COST_THRESHOLDS = (
 )
 COST_EXCEEDED = "beyond the tolerable range"
 TIC_GOOD = Threshold("good", 0.3, "TIC ≤ 0.25–0.3 good (upper end)", "provisional")
-# Coherent band of the default cost band: γ² >= 0.6, as in identification practice and identify().
-COHERENCE_MIN = 0.6
 
 
 @dataclass(frozen=True)
@@ -553,19 +552,17 @@ def _continuous_phase_deg(phase_rad: np.ndarray) -> np.ndarray:
 
 
 def _coherent_band(omega, gamma2, coherence_min) -> tuple[tuple[float, float], str]:
-    """The longest run of frequencies with γ² >= coherence_min, and how it was found."""
+    """The coherent band (:func:`hqcert.metrics.identification.coherent_band`) as the cost
+    band, and how it was found; a band of fewer than two frequencies is refused."""
     threshold = finite_float(coherence_min, "coherence_min")
     if not 0.0 < threshold < 1.0:
         raise InputError(f"must satisfy 0 < value < 1, got {threshold:g}", field="coherence_min")
-    edges = np.flatnonzero(np.diff(np.concatenate(([0], gamma2 >= threshold, [0]))))
-    starts, stops = edges[::2], edges[1::2] - 1
-    if starts.size == 0 or np.max(stops - starts) < 1:
+    band, _, _ = coherent_band(omega, gamma2, threshold)
+    if band is None or band[0] == band[1]:
         raise InputError(
             f"no two adjacent frequencies with coherence >= {threshold:g}: give band_rad_s",
             field="coherence",
         )
-    k = int(np.argmax(stops - starts))
-    band = (float(omega[starts[k]]), float(omega[stops[k]]))
     return band, f"coherent band: longest run with coherence >= {threshold:g}"
 
 

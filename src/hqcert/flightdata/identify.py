@@ -21,7 +21,12 @@ from hqcert.errors import InputError
 from hqcert.flightdata.resample import FlightRecord, load_record
 from hqcert.flightdata.signals import SignalSpec, parse_signal
 from hqcert.metrics.bandwidth import BandwidthResult
-from hqcert.metrics.identification import IdentifiedResponse, bandwidth_of_identified, identify
+from hqcert.metrics.identification import (
+    COHERENCE_MIN,
+    IdentifiedResponse,
+    bandwidth_of_identified,
+    identify,
+)
 
 #: default analysis band: four periods of the lowest frequency in the shortest record ...
 RECORD_PERIODS = 4.0
@@ -128,7 +133,7 @@ def identify_flight(
     window_lengths_s=None,
     integrate: bool = False,
     response_type: str = "rate",
-    coherence_min: float = 0.6,
+    coherence_min: float = COHERENCE_MIN,
     n_omega: int = 200,
     sample_interval_s: float | None = None,
     trim: str | float = "mean",

@@ -60,6 +60,9 @@ from hqcert.errors import InputError
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.validation import positive_float
 
+#: Default coherence threshold [-] of the coherent band (identification practice).
+COHERENCE_MIN = 0.6
+
 RANDOM_ERROR_FACTOR = 0.74
 TAPER = "hann"
 DETREND_TYPES = ("linear", "constant")
@@ -230,7 +233,7 @@ def identify(
     window_lengths_s=None,
     overlap: float = 0.8,
     n_omega: int = 200,
-    coherence_min: float = 0.6,
+    coherence_min: float = COHERENCE_MIN,
     detrend: str = "linear",
 ) -> IdentifiedResponse:
     """Identify the frequency response from input ``u`` to output ``y`` (see module docstring).
@@ -330,7 +333,7 @@ def identify(
     window_random_error = np.full(shape, np.nan)
     window_random_error[weights > 0.0] = 1.0 / np.sqrt(weights[weights > 0.0])
 
-    band, reason, anchor = _coherent_band(omega, coherence, coherence_min)
+    band, reason, anchor = coherent_band(omega, coherence, coherence_min)
     phase_rad = np.unwrap(np.angle(response))
     phase_rad -= (
         2.0 * math.pi * np.round((phase_rad[anchor] - np.angle(response[anchor])) / (2.0 * math.pi))
@@ -478,8 +481,30 @@ def _random_error(coherence: np.ndarray, n_averages: int) -> np.ndarray:
     return RANDOM_ERROR_FACTOR * np.sqrt((1.0 - gamma2) / gamma2) / math.sqrt(2.0 * n_averages)
 
 
-def _coherent_band(omega: np.ndarray, coherence: np.ndarray, coherence_min: float):
-    """Coherent band, reason when there is none, and the grid index fixing the phase branch."""
+def coherent_band(
+    omega_rad_s: np.ndarray, coherence: np.ndarray, coherence_min: float = COHERENCE_MIN
+) -> tuple[tuple[float, float] | None, str | None, int]:
+    """The coherent band: the longest run of consecutive frequencies with γ² ≥ ``coherence_min``
+    (the lowest one on a tie).
+
+    Parameters
+    ----------
+    omega_rad_s : numpy.ndarray
+        Ascending frequencies [rad/s].
+    coherence : numpy.ndarray
+        Coherence γ² [-] at those frequencies.
+    coherence_min : float
+        Threshold [-].
+
+    Returns
+    -------
+    band : (float, float) or None
+        First and last frequency of the run [rad/s] (equal for a run of one); None without one.
+    reason : str or None
+        Why there is no band.
+    start : int
+        Index of the run's first frequency (0 without a band).
+    """
     edges = np.flatnonzero(np.diff(np.concatenate(([0], coherence >= coherence_min, [0]))))
     starts, stops = edges[::2], edges[1::2] - 1
     if starts.size == 0:
@@ -489,7 +514,8 @@ def _coherent_band(omega: np.ndarray, coherence: np.ndarray, coherence_min: floa
         )
         return None, reason, 0
     k = int(np.argmax(stops - starts))
-    return (float(omega[starts[k]]), float(omega[stops[k]])), None, int(starts[k])
+    band = (float(omega_rad_s[starts[k]]), float(omega_rad_s[stops[k]]))
+    return band, None, int(starts[k])
 
 
 def _window_samples(window_lengths_s, dt, omega_min, omega_max, n_shortest) -> np.ndarray:
