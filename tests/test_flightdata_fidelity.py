@@ -1,4 +1,4 @@
-"""Frequency-response fidelity cards from flight logs (a ULog and a DataFlash log written by the
+"""Fidelity cards from flight logs (a ULog and a DataFlash log written by the
 tests): the reference aircraft's exact roll response at hover, flown through the roll sweep FTM
 with sensor noise, must give a small Tischler cost and pass; the same log with an extra 60 ms
 delay in the measured response must fail the cost."""
@@ -17,10 +17,13 @@ from flightlogs import microseconds, write_dataflash, write_ulog
 from hqcert.assess.plan import FidelityEntry
 from hqcert.criteria.ftm_catalogue import load_catalogue
 from hqcert.dynamics.linearize import linearize_closed_loop
+from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import InputError
-from hqcert.fidelity.cards import frequency_test
-from hqcert.flightdata.fidelity import frequency_reference
+from hqcert.fidelity.cards import frequency_test, time_history_test
+from hqcert.fidelity.tolerances import load_tolerances
+from hqcert.flightdata.fidelity import flight_reference, frequency_reference
+from hqcert.ftm.signals import step
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.manoeuvres import SWEEP_MARGIN
 
@@ -208,3 +211,70 @@ def test_plan_fidelity_entry_from_a_log(hover, tmp_path, capsys):
     (card,) = json.loads(capsys.readouterr().out)
     assert card["passed"] and card["reference"] == "roll.bin"
     assert card["alignment"]["reference_origin"]["input"] == "RCIN.C1:pwm_us"
+
+
+def _step_dataflash(folder, aircraft, result, log_start_s, q_shift_deg_s=0.0):
+    """A pitch step flown on the model at 6 m/s, logged as ArduPilot RCIN (pwm), RATE (deg/s)
+    and ATT (deg) at 100 Hz on a log clock that starts ``log_start_s`` before the record."""
+    t = np.arange(0.0, 5.0, 0.005)
+    frame = simulate(aircraft, result, t, {"d_lon": step(t, 20.0, 1.0)}).dataframe()
+    q = np.degrees(frame["q"].to_numpy()) + q_shift_deg_s * (t >= 1.0)
+    stick, theta = frame["d_lon"].to_numpy(), frame["theta_deg"].to_numpy()
+    k = slice(None, None, 2)
+    stamps = microseconds(t[k] + log_start_s)
+    return write_dataflash(
+        folder / "pitch-step.bin",
+        {
+            "RCIN": (
+                "QI",
+                ["TimeUS", "C2"],
+                {"TimeUS": stamps, "C2": np.round(1500 + 5 * stick[k])},
+            ),
+            "RATE": ("Qf", ["TimeUS", "P"], {"TimeUS": stamps, "P": q[k]}),
+            "ATT": ("Qf", ["TimeUS", "Pitch"], {"TimeUS": stamps, "Pitch": theta[k]}),
+        },
+    )
+
+
+@pytest.mark.parametrize(("q_shift_deg_s", "q_passes"), [(0.0, True), (2.2, False)])
+def test_time_history_card_from_a_log(reference_aircraft, tmp_path, q_shift_deg_s, q_passes):
+    """The example's pitch step (CS-FSTD(H) 2.b.3.a) from a DataFlash log: identical data pass,
+    a pitch rate 2.2 deg/s off fails its 2 deg/s band; the log clock is cut to the window."""
+    result = trim(reference_aircraft, TrimCondition(speed_m_s=6.0, interference=True))
+    path = _step_dataflash(tmp_path, reference_aircraft, result, 312.0, q_shift_deg_s)
+    entry = FidelityEntry(
+        id="pitch-step-log",
+        test="2.b.3.a",
+        condition="6 m/s",
+        kind="time_history",
+        reference=path.name,
+        signals=("q", "theta"),
+        input={"name": "d_lon", "amplitude_pct": 20.0, "start_s": 1.0, "duration_s": 5.0},
+        log={
+            "signals": {"d_lon": "RCIN.C2:pwm_us", "q": "RATE.P:deg/s", "theta": "ATT.Pitch:deg"},
+            "window_s": [312.0, 317.0],
+        },
+    )
+    reference = flight_reference(entry, tmp_path)
+    assert reference.info["d_lon"].source_unit == "pwm_us"
+    card = time_history_test(
+        entry, load_tolerances().get("2.b.3.a"), reference_aircraft, result, reference, "same"
+    )
+    verdicts = {c.signal: c.passed for c in card.checks}
+    assert verdicts == {"q": q_passes, "theta": True}
+    assert card.alignment["offset_s"] == pytest.approx(0.0, abs=0.011)
+    assert card.reference_file == "pitch-step.bin"
+
+
+def test_plan_time_history_log_maps_the_input_and_every_signal():
+    with pytest.raises(ValueError, match=re.escape("map ['d_lon', 'q', 'theta']")):
+        FidelityEntry(
+            id="x",
+            test="2.b.3.a",
+            condition="6 m/s",
+            kind="time_history",
+            reference="a.bin",
+            signals=("q", "theta"),
+            input={"name": "d_lon", "amplitude_pct": 20.0},
+            log={"signals": {"d_lon": "RCIN.C2:pwm_us", "q": "RATE.P:deg/s"}},
+        )

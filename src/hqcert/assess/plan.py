@@ -216,18 +216,20 @@ class FidelityInput(_Frozen):
 
 
 class FlightLogReference(_Frozen):
-    """Flight logs as the reference of a ``frequency_response`` fidelity entry.
+    """Flight logs as the reference of a ``frequency_response`` or ``time_history`` entry.
 
-    The entry's ``reference`` is the first log (``.csv``, ``.ulg``, ``.bin``); ``records`` are
-    further logs of the same manoeuvre (relative to the plan). ``signals`` maps model signal
-    names to log signals ``name:unit`` (:mod:`hqcert.flightdata`): the axis's pilot input
-    (``d_lon``, ``d_lat``, ``d_ped``, in % of travel) and its attitude (``theta``, ``phi``,
-    ``psi``) or rate (``q``, ``p``, ``r``; integrated to the attitude). The response is identified
-    by :func:`hqcert.flightdata.identify_flight` with ``window_s``, ``band_rad_s``,
-    ``window_lengths_s`` and ``trim``.
+    The entry's ``reference`` is the first log (``.csv``, ``.ulg``, ``.bin``). ``signals`` maps
+    model signal names to log signals ``name:unit`` (:mod:`hqcert.flightdata`). For a
+    ``frequency_response`` entry: the axis's pilot input (``d_lon``, ``d_lat``, ``d_ped``, in %
+    of travel) and its attitude (``theta``, ``phi``, ``psi``) or rate (``q``, ``p``, ``r``;
+    integrated to the attitude), identified by :func:`hqcert.flightdata.identify_flight` with
+    ``window_s``, ``band_rad_s``, ``window_lengths_s`` and ``trim`` over the first log and the
+    further ``records`` of the same manoeuvre. For a ``time_history`` entry: the nominal input
+    and every compared signal, read from the first log inside ``window_s`` (time counted from
+    the window start; the alignment finds the input and removes the trim).
     """
 
-    signals: dict[str, str] = Field(min_length=2, max_length=2)
+    signals: dict[str, str] = Field(min_length=2)
     records: tuple[str, ...] = ()
     window_s: tuple[float, float] | None = None
     band_rad_s: tuple[Annotated[float, Field(gt=0.0)], Annotated[float, Field(gt=0.0)]] | None = (
@@ -266,12 +268,23 @@ class FidelityEntry(_Frozen):
     def _log_signals(self) -> FidelityEntry:
         if self.log is None:
             return self
+        names = set(self.log.signals)
+        if self.kind == "time_history":
+            needed = {*self.signals, *([self.input.name] if self.input else [])}
+            if names != needed:
+                raise ValueError(f"log.signals of a time_history entry map {sorted(needed)}")
+            log = self.log
+            if log.records or log.band_rad_s or log.window_lengths_s or log.trim != "mean":
+                raise ValueError(
+                    "a time_history log is one record aligned as the reference data: no "
+                    "records, band_rad_s, window_lengths_s or trim"
+                )
+            return self
         if self.kind != "frequency_response":
-            raise ValueError("log references are read for frequency_response entries only")
+            raise ValueError("log references are read for frequency_response and time_history")
         axis = AXIS_SIGNALS[self.axis or "pitch"]
         pilot, attitude, rate = axis.pilot_input, axis.attitude, axis.rate
-        names = set(self.log.signals)
-        if pilot not in names or not names & {attitude, rate}:
+        if len(names) != 2 or pilot not in names or not names & {attitude, rate}:
             raise ValueError(
                 f"log.signals of a {self.axis} entry map {pilot} and one of {attitude}, {rate}; "
                 f"got {sorted(names)}"

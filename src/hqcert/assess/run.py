@@ -50,7 +50,7 @@ from hqcert.dynamics.trim import trim
 from hqcert.errors import AnalysisError, InputError
 from hqcert.fidelity.cards import FidelityResult, run_fidelity
 from hqcert.fidelity.tolerances import load_tolerances
-from hqcert.flightdata.fidelity import frequency_reference
+from hqcert.flightdata.fidelity import flight_reference
 from hqcert.metrics import manoeuvres
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes
@@ -443,7 +443,7 @@ def run_plan_fidelity(
                 aircraft,
                 conditions[entry.condition],
                 plan_path.parent,
-                None if entry.log is None else frequency_reference(entry, plan_path.parent),
+                None if entry.log is None else flight_reference(entry, plan_path.parent),
             )
         )
         log.result(cards[-1])

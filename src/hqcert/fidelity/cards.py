@@ -24,6 +24,7 @@ from hqcert.dynamics.trim import TrimResult, trim
 from hqcert.errors import InputError
 from hqcert.fidelity.bands import band, compare_snapshot, compare_time_history
 from hqcert.fidelity.reference_data import (
+    ReferenceData,
     align,
     load_reference,
     load_snapshots,
@@ -242,18 +243,31 @@ def snapshot_test(
     )
 
 
+def time_history_units(spec) -> dict[str, str]:
+    """SI unit of every model signal a time-history entry compares, and of its input (%)."""
+    return {s: TIME_HISTORY_QUANTITIES[s][1] for s in spec.signals} | {spec.input.name: "%"}
+
+
 def time_history_test(
     spec,
     test: FstdTest,
     aircraft: Aircraft,
     result: TrimResult,
-    reference_path: Path,
+    reference_path: Path | ReferenceData,
     configuration: str,
 ) -> FidelityResult:
-    """Fly the nominal input on the model, align the reference to it, compare each signal."""
+    """Fly the nominal input on the model, align the reference to it, compare each signal.
+
+    ``reference_path`` is a CSV or MATLAB file (:func:`load_reference`) or loaded reference data
+    with the model units of :func:`time_history_units` (e.g. read from a flight log by
+    :func:`hqcert.flightdata.fidelity.time_history_reference`).
+    """
     signals = [s for s in spec.signals]
-    units = {s: TIME_HISTORY_QUANTITIES[s][1] for s in signals} | {spec.input.name: "%"}
-    reference = load_reference(reference_path, units=units)
+    if isinstance(reference_path, ReferenceData):
+        reference = reference_path
+        reference_path = Path(reference.file)
+    else:
+        reference = load_reference(reference_path, units=time_history_units(spec))
     t = np.arange(0.0, spec.input.duration_s, 0.005)
     nominal = step(t, spec.input.amplitude_pct, start_s=spec.input.start_s)
     frame = simulate(aircraft, result, t, {spec.input.name: nominal}).dataframe()
@@ -422,12 +436,12 @@ def run_fidelity(
     aircraft: Aircraft,
     condition,
     plan_folder: Path,
-    reference: FrequencyReference | None = None,
+    reference: FrequencyReference | ReferenceData | None = None,
 ) -> FidelityResult:
     """Run one fidelity entry of a plan at its flight condition.
 
-    ``reference``: the reference frequency response when it is not read from the entry's
-    ``reference`` file (a response identified from flight logs).
+    ``reference``: the reference frequency response or time histories when they are not read
+    from the entry's ``reference`` file (read from flight logs).
     """
     trim_condition = condition.trim_condition()
     interference = spec.interference
@@ -439,10 +453,11 @@ def run_fidelity(
     configuration = f"model with interference {'on' if result.interference else 'off'}"
     reference_path = (plan_folder / spec.reference).resolve()
     origin = reference_origin(reference_path)
+    given = reference_path if reference is None else reference
     if spec.kind == "frequency_response":
-        given = reference_path if reference is None else reference
         card = frequency_test(spec, aircraft, result, given, configuration)
+    elif spec.kind == "time_history":
+        card = time_history_test(spec, test, aircraft, result, given, configuration)
     else:
-        runner = snapshot_test if spec.kind == "snapshot" else time_history_test
-        card = runner(spec, test, aircraft, result, reference_path, configuration)
+        card = snapshot_test(spec, test, aircraft, result, reference_path, configuration)
     return replace(card, origin=origin.origin, origin_description=origin.description)

@@ -19,6 +19,8 @@ _PUBLIC = {
     "SignalSpec": "hqcert.flightdata.signals",
     "parse_signal": "hqcert.flightdata.signals",
     "frequency_reference": "hqcert.flightdata.fidelity",
+    "time_history_reference": "hqcert.flightdata.fidelity",
+    "flight_reference": "hqcert.flightdata.fidelity",
 }
 
 __all__ = list(_PUBLIC)

@@ -1,10 +1,16 @@
-"""Frequency-response fidelity references identified from flight logs.
+"""Fidelity references read from flight logs.
 
-A plan's ``frequency_response`` fidelity entry with a ``log`` section
-(:class:`hqcert.assess.plan.FlightLogReference`) is compared with the model through the card of
-:func:`hqcert.fidelity.cards.frequency_test` (Tischler cost J with coherence weighting, MUAD
-envelopes); :func:`frequency_reference` identifies its reference response: from the axis's pilot
-input [% of travel] to its attitude [rad], the rate integrated when the log gives the rate.
+A plan's fidelity entry with a ``log`` section (:class:`hqcert.assess.plan.FlightLogReference`)
+is judged by the same cards as reference files (:mod:`hqcert.fidelity.cards`):
+
+* ``frequency_response``: :func:`frequency_reference` identifies the reference response, from the
+  axis's pilot input [% of travel] to its attitude [rad] (the rate integrated when the log gives
+  the rate), for the Tischler cost J with coherence weighting and the MUAD envelopes;
+* ``time_history``: :func:`time_history_reference` reads the input and the compared signals on
+  one uniform grid (no trim removed: the alignment removes it), time counted from the window
+  start, for the CS-FSTD(H) bands.
+
+:func:`flight_reference` picks the one the entry needs.
 """
 
 from __future__ import annotations
@@ -15,8 +21,10 @@ import numpy as np
 
 from hqcert.axes import AXES
 from hqcert.errors import InputError
-from hqcert.fidelity.cards import FrequencyReference
+from hqcert.fidelity.cards import FrequencyReference, time_history_units
+from hqcert.fidelity.reference_data import ReferenceData, SignalInfo
 from hqcert.flightdata.identify import identify_flight
+from hqcert.flightdata.resample import load_record
 from hqcert.flightdata.signals import parse_signal
 
 
@@ -63,12 +71,7 @@ def frequency_reference(entry, plan_folder: Path) -> FrequencyReference:
     )
     for model_name, si_unit in wanted.items():
         found = result.records[0].info[specs[model_name].name].si_unit
-        if found != si_unit:
-            raise InputError(
-                f"{model_name} is in {si_unit}, but {specs[model_name]} is in {found}",
-                file=paths[0],
-                field=f"log.signals.{model_name}",
-            )
+        _check_kind(paths[0], model_name, specs[model_name], found, si_unit)
     ident = result.outputs[0].identified
     gain_db, phase_deg = ident.gain_db, ident.phase_deg
     if integrate:  # the attitude response: 1 / (j omega) times the rate response
@@ -86,3 +89,65 @@ def frequency_reference(entry, plan_folder: Path) -> FrequencyReference:
     }
     name = ", ".join(p.name for p in paths)
     return FrequencyReference(ident.omega_rad_s, gain_db, phase_deg, ident.coherence, name, origin)
+
+
+def time_history_reference(entry, plan_folder: Path) -> ReferenceData:
+    """The input and compared signals of a ``time_history`` entry, read from its log.
+
+    Parameters
+    ----------
+    entry : hqcert.assess.plan.FidelityEntry
+        A ``time_history`` entry with a ``log`` section.
+    plan_folder : Path
+        Folder the log path is relative to.
+
+    Returns
+    -------
+    ReferenceData
+        The signals on the log's uniform grid (:func:`hqcert.flightdata.load_record`, no trim
+        removed), keyed by model signal name, time from the start of ``log.window_s`` (or of the
+        span all signals cover), with the model units of the card.
+
+    Raises
+    ------
+    InputError
+        Reader and resampling errors; a signal whose unit is not of the model signal's kind.
+    """
+    path = plan_folder / entry.reference
+    units = time_history_units(entry)
+    specs = {m: parse_signal(entry.log.signals[m], f"log.signals.{m}") for m in units}
+    record = load_record(path, list(specs.values()), window_s=entry.log.window_s, trim="none")
+    signals, info = {}, {}
+    for model_name, spec in specs.items():
+        found = record.info[spec.name]
+        _check_kind(path, model_name, spec, found.si_unit, units[model_name])
+        signals[model_name] = record.signals[spec.name]
+        info[model_name] = SignalInfo(
+            model_name, spec.name, found.unit, found.si_unit, "signal map", units[model_name]
+        )
+    return ReferenceData(
+        file=str(path),
+        sidecar=None,
+        time_s=record.time_s - record.time_s[0],
+        signals=signals,
+        info=info,
+        time_offset_s=-float(record.time_s[0]),
+        notes=f"read from the log by hqcert.flightdata: {record.to_dict()['resampling']}",
+    )
+
+
+def flight_reference(entry, plan_folder: Path) -> FrequencyReference | ReferenceData:
+    """The reference of a fidelity entry with a ``log`` section, by the entry's kind."""
+    if entry.kind == "time_history":
+        return time_history_reference(entry, plan_folder)
+    return frequency_reference(entry, plan_folder)
+
+
+def _check_kind(path: Path, model_name: str, spec, found: str, wanted: str) -> None:
+    """InputError when a log signal's SI unit is not the model signal's."""
+    if found != wanted:
+        raise InputError(
+            f"{model_name} is in {wanted}, but {spec} is in {found}",
+            file=path,
+            field=f"log.signals.{model_name}",
+        )
