@@ -341,9 +341,7 @@ def test_noisy_roll_sweep_csv_agrees_with_plain_welch(roll_record, capsys):
     assert data["flags"] == []
 
 
-@pytest.mark.parametrize(
-    ("kind", "module"), [("ulog", "pyulog"), ("dataflash", "pymavlink.DFReader")]
-)
+@pytest.mark.parametrize(("kind", "module"), [("ulog", "pyulog"), ("dataflash", "pymavlink")])
 def test_missing_reader_names_the_extra(logs, monkeypatch, kind, module):
     monkeypatch.setitem(sys.modules, module, None)
     with pytest.raises(InputError, match=r"pip install 'hqcert\[logs\]'"):

@@ -16,9 +16,7 @@ import yaml
 from flightlogs import microseconds, write_dataflash, write_ulog
 from hqcert.assess.plan import FidelityEntry
 from hqcert.criteria.ftm_catalogue import load_catalogue
-from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.simulate import simulate
-from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import InputError
 from hqcert.fidelity.cards import frequency_test, time_history_test
 from hqcert.fidelity.tolerances import load_tolerances
@@ -31,9 +29,10 @@ STEP_S = 0.002  # 500 Hz synthesis grid
 
 
 @pytest.fixture(scope="module")
-def hover(reference_aircraft):
-    result = trim(reference_aircraft, TrimCondition())
-    return result, linearize_closed_loop(reference_aircraft, result).siso_response("phi", "d_lat")
+def hover_roll(hover):
+    """The trimmed hover point and the exact roll attitude response φ/δ_lat of the model."""
+    point, linear = hover
+    return point, linear.siso_response("phi", "d_lat")
 
 
 def _flown(response, extra_delay_s: float, seed: int = 3):
@@ -120,8 +119,8 @@ def _entry(path, kind, sweep):
 
 
 @pytest.mark.parametrize("kind", ["ulog", "dataflash"])
-def test_fidelity_card_from_a_log(reference_aircraft, hover, tmp_path, kind):
-    result, response = hover
+def test_fidelity_card_from_a_log(reference_aircraft, hover_roll, tmp_path, kind):
+    result, response = hover_roll
     cards = {}
     for delay_s in (0.0, 0.06):
         folder = tmp_path / f"delay{delay_s:g}"
@@ -140,8 +139,8 @@ def test_fidelity_card_from_a_log(reference_aircraft, hover, tmp_path, kind):
     assert same.reference_file == path.name
 
 
-def test_log_signal_of_the_wrong_kind_named(reference_aircraft, hover, tmp_path):
-    flown = _flown(hover[1], 0.0)
+def test_log_signal_of_the_wrong_kind_named(hover_roll, tmp_path):
+    flown = _flown(hover_roll[1], 0.0)
     path = _logs(tmp_path, flown)[1]
     entry = FidelityEntry(
         id="x",
@@ -169,12 +168,12 @@ def test_plan_log_needs_the_axis_signals():
         )
 
 
-def test_plan_fidelity_entry_from_a_log(hover, tmp_path, capsys):
+def test_plan_fidelity_entry_from_a_log(hover_roll, tmp_path, capsys):
     """``hqcert fidelity PLAN`` with a frequency_response entry naming a DataFlash log."""
     from hqcert.cli.main import main
     from hqcert.resources import data_dir
 
-    flown = _flown(hover[1], 0.0)
+    flown = _flown(hover_roll[1], 0.0)
     path = _logs(tmp_path, flown)[1]
     Path(f"{path}.yaml").write_text(
         "origin: synthetic\ndescription: model response with sensor noise (test)\n"
@@ -237,10 +236,12 @@ def _step_dataflash(folder, aircraft, result, log_start_s, q_shift_deg_s=0.0):
 
 
 @pytest.mark.parametrize(("q_shift_deg_s", "q_passes"), [(0.0, True), (2.2, False)])
-def test_time_history_card_from_a_log(reference_aircraft, tmp_path, q_shift_deg_s, q_passes):
+def test_time_history_card_from_a_log(
+    reference_aircraft, forward_6ms, tmp_path, q_shift_deg_s, q_passes
+):
     """The example's pitch step (CS-FSTD(H) 2.b.3.a) from a DataFlash log: identical data pass,
     a pitch rate 2.2 deg/s off fails its 2 deg/s band; the log clock is cut to the window."""
-    result = trim(reference_aircraft, TrimCondition(speed_m_s=6.0, interference=True))
+    result = forward_6ms[0]
     path = _step_dataflash(tmp_path, reference_aircraft, result, 312.0, q_shift_deg_s)
     entry = FidelityEntry(
         id="pitch-step-log",

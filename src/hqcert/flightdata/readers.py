@@ -11,7 +11,7 @@ converted to SI; the samples are not resampled (see :mod:`hqcert.flightdata.resa
   ``MSG.Field``; time is the message's ``TimeUS`` field [µs] (the reader's message time when
   the message has no ``TimeUS``).
 
-pyulog and pymavlink are the optional extra ``logs`` (``pip install 'hqcert[logs]'``).
+pyulog and pymavlink are the optional extra ``logs`` (:func:`hqcert.extras.require` names it).
 """
 
 from __future__ import annotations
@@ -24,11 +24,11 @@ from pathlib import Path
 import numpy as np
 
 from hqcert.errors import InputError
+from hqcert.extras import require
 from hqcert.fidelity.reference_data import UNITS, load_reference
 from hqcert.flightdata.signals import SignalSpec
 
 FORMATS = {".csv": "csv", ".ulg": "ulog", ".bin": "dataflash"}
-_EXTRA = "pip install 'hqcert[logs]'"
 _US = 1e-6
 
 
@@ -167,10 +167,7 @@ def _read_csv(file: Path, specs: list[SignalSpec]) -> dict[str, RawSignal]:
 
 
 def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    try:
-        from pyulog import ULog
-    except ImportError:
-        raise InputError(f"reading ULog files needs pyulog: {_EXTRA}", file=file) from None
+    ULog = require("pyulog", "reading ULog files").ULog
     topics = sorted({spec.group for spec in specs})
     try:
         with contextlib.redirect_stdout(io.StringIO()):
@@ -190,10 +187,9 @@ def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarra
 def _read_dataflash(
     file: Path, specs: list[SignalSpec]
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    try:
-        from pymavlink.DFReader import DFReader_binary
-    except ImportError:
-        raise InputError(f"reading DataFlash logs needs pymavlink: {_EXTRA}", file=file) from None
+    require("pymavlink", "reading DataFlash logs")
+    from pymavlink.DFReader import DFReader_binary
+
     try:
         with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
             log = DFReader_binary(str(file), zero_time_base=True)
@@ -255,7 +251,7 @@ def _check_named(file: Path, spec: SignalSpec, word: str, fields, available) -> 
 
 def _ulog_topics(file: Path) -> list[str]:
     """Every topic with data in a ULog file (read again without a topic filter)."""
-    from pyulog import ULog
+    from pyulog import ULog  # present: the file was read with it
 
     with contextlib.redirect_stdout(io.StringIO()):
         return sorted({d.name for d in ULog(str(file)).data_list})
