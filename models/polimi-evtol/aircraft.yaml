@@ -121,12 +121,13 @@ control_laws:
     command_filter_time_constant_s: 0.0
     rate_gain_nm_s_per_rad: 5.403
     integral_gain_nm_per_rad: 3.242
-  # Gain schedule (estimate, README): above 6 m/s the pitch rate gain gives back the tail's
-  # aerodynamic pitch damping 1/2 rho V S_t a_t l_t^2 gained since 6 m/s (0.2785 N m s/rad per
-  # m/s), so that the total pitch damping stays that of the design
+  # Gain schedule (estimate, README): factors on the gains. Above 6 m/s the pitch rate gain
+  # gives back the tail's aerodynamic pitch damping 1/2 rho V S_t a_t l_t^2 gained since 6 m/s
+  # (0.2785 N m s/rad per m/s: 7.301, 6.187, 5.073, 4.516 N m s/rad), so that the total pitch
+  # damping stays that of the design
   schedule:
     speeds_m_s: [6.0, 10.0, 14.0, 16.0]
-    pitch: {rate_gain_nm_s_per_rad: [7.301, 6.187, 5.073, 4.516]}
+    pitch: {rate_gain_nm_s_per_rad: [1.0, 0.84742, 0.69484, 0.61855]}
   heave:
     type: vertical_rate
     stick_gain_m_s_per_pct: 0.03

@@ -358,10 +358,10 @@ class GainSchedule(Frozen):
     """Feedback gains of the control laws versus trim airspeed (gain scheduling by speed).
 
     For each axis (``pitch``, ``roll``, ``yaw``, ``heave``) a mapping from a gain field of that
-    axis' law (e.g. ``rate_gain_nm_s_per_rad``) to its values at ``speeds_m_s``; linear in
-    airspeed between them and held at the end values outside. A listed gain replaces the law's
-    own value at every speed. The closed loop about a trim uses the gains at the trim's airspeed
-    (frozen during a manoeuvre flown from it).
+    axis' law (e.g. ``rate_gain_nm_s_per_rad``) to the factors [-] on the law's value at
+    ``speeds_m_s``; linear in airspeed between them and held at the end values outside. The
+    closed loop about a trim uses the gains at the trim's airspeed (frozen during a manoeuvre
+    flown from it).
     """
 
     speeds_m_s: list[NonNegativeFloat] = Field(min_length=2)
@@ -388,8 +388,8 @@ class GainSchedule(Frozen):
                     )
         return self
 
-    def gains_at(self, axis: str, speed_m_s: float) -> dict[str, float]:
-        """The scheduled gains of ``axis`` at an airspeed [m/s]."""
+    def factors_at(self, axis: str, speed_m_s: float) -> dict[str, float]:
+        """The factors on the scheduled gains of ``axis`` at an airspeed [m/s]."""
         return {
             gain: float(np.interp(speed_m_s, self.speeds_m_s, values))
             for gain, values in getattr(self, axis).items()
@@ -428,11 +428,13 @@ class ControlLaws(Frozen):
         """The laws with the scheduled gains of an airspeed [m/s] (self without a schedule)."""
         if self.schedule is None:
             return self
-        update = {
-            axis: getattr(self, axis).model_copy(update=self.schedule.gains_at(axis, speed_m_s))
-            for axis in ("pitch", "roll", "yaw", "heave")
-            if getattr(self.schedule, axis)
-        }
+        update = {}
+        for axis in ("pitch", "roll", "yaw", "heave"):
+            law = getattr(self, axis)
+            factors = self.schedule.factors_at(axis, speed_m_s)
+            if factors:
+                gains = {gain: getattr(law, gain) * f for gain, f in factors.items()}
+                update[axis] = law.model_copy(update=gains)
         return self.model_copy(update=update)
 
 
