@@ -328,6 +328,23 @@ def test_nominal_failure_of_a_criterion_without_monte_carlo_decides(sourced_matr
     cell = evaluate_cell(sat, [sourced("a", 1, sample_levels=[1] * 8), sourced("b", 2)])
     assert cell.p_meet == 0.0 and cell.status == "not_compliant"
     assert "b nominally worse than SAT" in cell.reason
+    # counts, probability and words agree: b fails in every sample, so none of the 8 meets SAT
+    assert (cell.n_meet, cell.n_samples) == (0, 8)
+    assert cell.evidence_text == "P = 0 (0 of 8 samples meet SAT)"
+    assert "(0/8 samples meet SAT)" in cell.combination
+    assert cell.label == "NOT COMPLIANT"
+
+
+def test_joint_and_marginal_evidence_counts_the_joint_samples(sourced_matrix):
+    sat = sourced_matrix.required_rating("cruise", "NFE", "light", "nominal")
+    joint = sourced("a", 1, sample_levels=A)  # 7 of 8 meet SAT
+    marginal = sourced("b", 1, level_probabilities=(0.5, 0.5, 0.0), n_samples=8)
+    cell = evaluate_cell(sat, [joint, marginal], ConfidenceRule(confidence=0.1))
+    assert (cell.n_meet, cell.n_samples) == (7, 8)  # never "7/?"
+    assert cell.p_meet == pytest.approx(1 - (1 / 8 + 0.5))  # Bonferroni of 7/8 and 0.5
+    assert cell.evidence_text == (
+        "P = 0.375 (7 of 8 samples meet SAT on the sampled criteria, combined with the others)"
+    )
 
 
 def test_sample_arrays_of_one_cell_must_have_the_same_length(sourced_matrix):
@@ -468,6 +485,18 @@ def test_rests_on_marks_assumptions(sourced_matrix):
     cell = results.phase("cruise").cell("nominal", "light", "NFE")
     assert cell.status == "rests_on_provisional"
     assert results.caveats == ["W20 assumption (illustrative)"]
+    assert (cell.rests_on_status, cell.label) == (
+        "illustrative",
+        "compliant, rests on illustrative",
+    )
+    provisional = CriterionOutcome("p", "provisional", 1)
+    cell = evaluate_cell(
+        sourced_matrix.required_rating("cruise", "NFE", "light", "nominal"), [provisional]
+    )
+    assert cell.label == "compliant, rests on provisional"
+    mixed = CriterionOutcome("i", "illustrative", 1)
+    cell = evaluate_cell(cell.required, [provisional, mixed])
+    assert cell.label == "compliant, rests on illustrative"  # the weakest is named
 
 
 def test_per_sample_levels_of_the_criteria_library_are_accepted(sourced_matrix):

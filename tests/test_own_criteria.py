@@ -11,6 +11,8 @@ import yaml
 from hqcert.cli.main import main
 from hqcert.criteria.library import load_criteria
 from hqcert.errors import InputError
+from hqcert.fidelity.tolerances import load_tolerances
+from hqcert.mhqrm.matrix import load_mhqrm
 from hqcert.resources import data_dir
 
 MODEL = data_dir("models") / "polimi-evtol" / "aircraft.yaml"
@@ -133,3 +135,31 @@ def test_a_missing_own_criteria_file_exits_2_naming_it(tmp_path, capsys):
     plan = _plan(tmp_path, criteria=["absent.yaml"])
     assert main(["assess", str(plan), "-o", str(tmp_path / "out")]) == 2
     assert "absent.yaml" in capsys.readouterr().err
+
+
+def test_own_tolerance_file_replaces_a_test_and_adds_one(tmp_path):
+    bundled = load_tolerances()
+    data = yaml.safe_load((data_dir("requirements") / "cs-fstd-h.yaml").read_text())
+    trim = next(t for t in data["tests"] if t["id"] == "2.b.1")
+    trim["checks"][1]["abs"] = 0.5  # pitch attitude within 0.5 deg instead of 1.5
+    extra = dict(trim, id="9.z.1", name="Own trim test")
+    own = _write(tmp_path / "own-tolerances.yaml", {"tests": [trim, extra]})
+    library = load_tolerances(overrides=[own])
+    assert library.ids == (*bundled.ids, "9.z.1")
+    assert library.get("2.b.1").checks[1].abs == 0.5
+    assert bundled.get("2.b.1").checks[1].abs == 1.5
+    assert library.files[-1] == own
+    with pytest.raises(InputError, match=r"own-tolerances.yaml: colour: unknown keys"):
+        load_tolerances(overrides=[_write(own, {"tests": [trim], "colour": "red"})])
+
+
+def test_own_mhqrm_table_adds_a_phase(tmp_path):
+    data = yaml.safe_load((data_dir("requirements") / "mhqrm-vtol2135.yaml").read_text())
+    hover = dict(data["phases"]["cruise"], label="Hover (own table)")
+    own = _write(tmp_path / "own-mhqrm.yaml", {"phases": {"hover": hover}})
+    matrix = load_mhqrm(overrides=[own])
+    assert list(matrix.phases) == ["cruise", "hover"]
+    assert matrix.phases["hover"].label == "Hover (own table)"
+    assert matrix.cell("hover", "NFE", "light", "nominal") == matrix.cell(
+        "cruise", "NFE", "light", "nominal"
+    )

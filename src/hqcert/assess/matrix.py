@@ -24,10 +24,11 @@ from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
 from hqcert.mhqrm.matrix import load_mhqrm
 
 
-def assess_mhqrm(plan, checks, uncertainty, failure_rows: dict[str, str]):
+def assess_mhqrm(plan, checks, uncertainty, failure_rows: dict[str, str], definition=None):
     """The MHQRM matrix results of the checks of ``plan``.
 
-    ``failure_rows`` maps each failure case id to its MHQRM failure-condition row.
+    ``failure_rows`` maps each failure case id to its MHQRM failure-condition row;
+    ``definition``: the matrix (default: the bundled file, :func:`load_mhqrm`).
 
     Raises
     ------
@@ -36,7 +37,7 @@ def assess_mhqrm(plan, checks, uncertainty, failure_rows: dict[str, str]):
         assumption (a table applied to another phase, calm air standing for a disturbance).
     """
     section = plan.mhqrm
-    definition = load_mhqrm()
+    definition = definition if definition is not None else load_mhqrm()
     assumptions = _assumptions(plan, definition)
     if plan.strict and assumptions:
         raise InputError(

@@ -195,10 +195,13 @@ class MhqrmSection(_Frozen):
     for it; a phase mapped to a table of another name (the MOC prints only the cruise example)
     is an applicant assumption, stated with every cell. ``calm_air_as``: the disturbance column
     the calm-air checks stand for (an applicant assumption when given; without it calm-air
-    evidence fills no cell). ``gate``: a non-compliant cell fails the run.
+    evidence fills no cell). ``gate``: a non-compliant cell fails the run. ``table_files``: the
+    user's MHQRM tables (relative to the plan), read after the bundled matrix: a phase table of a
+    known name replaces it, a new one is added.
     """
 
     tables: dict[str, str] = Field(min_length=1)
+    table_files: list[str] = []
     calm_air_as: Literal["light"] | None = None
     confidence: ConfidenceRule = ConfidenceRule()
     extremely_improbable: tuple[tuple[str, str, str, str], ...] = ()
@@ -333,7 +336,8 @@ class Plan(_Frozen):
     """Top level of a plan file; ``model`` is relative to the plan's folder.
 
     ``criteria``: the user's criteria files (relative to the plan), read after the bundled ones
-    in order: a criterion with a known id replaces it, a new id is added.
+    in order: a criterion with a known id replaces it, a new id is added. ``tolerances``: the
+    same for CS-FSTD(H) tolerance files (their ``tests``, by test id).
     """
 
     schema_version: Literal[1] = 1
@@ -342,6 +346,7 @@ class Plan(_Frozen):
     model: str
     strict: bool = False
     criteria: list[str] = []
+    tolerances: list[str] = []
     conditions: list[FlightCondition] = Field(min_length=1)
     checks: list[Check] = Field(min_length=1)
     fidelity: list[FidelityEntry] = []

@@ -55,7 +55,7 @@ from hqcert.metrics import manoeuvres
 from hqcert.metrics.bandwidth import BandwidthResult, bandwidth
 from hqcert.metrics.modes import Mode, modes
 from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
-from hqcert.mhqrm.matrix import MHQRM_FILE
+from hqcert.mhqrm.matrix import MHQRM_FILE, load_mhqrm
 from hqcert.model.load import Aircraft, load_model
 from hqcert.resources import data_dir
 from hqcert.uncertainty.spec import load_uncertainty
@@ -219,7 +219,11 @@ def run_assessment(
     for case in plan.failures.cases if plan.failures else ():
         if case.transient is not None:
             check_admissible(library.get(case.transient.criterion), plan.strict)
-    tolerances = load_tolerances()
+    folder = plan_path.parent
+    tolerances = load_tolerances(overrides=[folder / f for f in plan.tolerances])
+    mhqrm = None
+    if plan.mhqrm is not None:
+        mhqrm = load_mhqrm(overrides=[folder / f for f in plan.mhqrm.table_files])
     for entry in plan.fidelity:
         status = "provisional" if entry.test is None else tolerances.get(entry.test).status
         if plan.strict and status != "sourced":
@@ -228,7 +232,7 @@ def run_assessment(
             )
     if aircraft is None:
         aircraft = load_model(model_path)
-    inputs = _inputs(plan, plan_path, aircraft, library)
+    inputs = _inputs(plan, plan_path, aircraft, library, tolerances)
     log.stage(
         f"plan {plan.name}: {len(plan.conditions)} conditions, {len(plan.checks)} checks, "
         f"{len(plan.failures.cases) if plan.failures else 0} failure cases, "
@@ -251,7 +255,9 @@ def run_assessment(
         f.resolve(): input_file("criteria", f, plan_path.parent) for f in library.files
     }
     checks = tuple(_with_origin(c, library, criteria_files) for c in (*checks, *failure_checks))
-    matrix = None if plan.mhqrm is None else assess_mhqrm(plan, checks, uncertainty, failure_rows)
+    matrix = None
+    if plan.mhqrm is not None:
+        matrix = assess_mhqrm(plan, checks, uncertainty, failure_rows, mhqrm)
     fidelity = run_plan_fidelity(plan, plan_path, aircraft, tolerances, log)
     condition_modes = tuple(
         ConditionModes(e.name, e.linear.name, plan.settings.pade_order, e.modes)
@@ -288,7 +294,7 @@ def _corridor(aircraft: Aircraft, section, log: RunLog) -> Corridor:
 
 
 def _inputs(
-    plan: Plan, plan_path: Path, aircraft: Aircraft, library: CriteriaLibrary
+    plan: Plan, plan_path: Path, aircraft: Aircraft, library: CriteriaLibrary, tolerances
 ) -> list[InputFile]:
     """Every file the run reads, with its role; a plan built in Python by the SHA-256 of its
     canonical JSON."""
@@ -310,9 +316,10 @@ def _inputs(
         records.append(input_file("disturbance levels", disturbance_levels_file(), folder))
     records += [input_file("criteria", f, folder) for f in library.files]
     if plan.fidelity:
-        records.append(input_file("tolerances", tolerances_file(), folder))
+        records += [input_file("tolerances", f, folder) for f in tolerances.files]
     if plan.mhqrm is not None:
         records.append(input_file("MHQRM table", mhqrm_file(), folder))
+        records += [input_file("MHQRM table", folder / f, folder) for f in plan.mhqrm.table_files]
     if plan.similarity is not None:
         records.append(input_file("similarity rules", similarity_file(), folder))
     for entry in plan.fidelity:
@@ -643,11 +650,6 @@ def _full_scale_points(criterion: Criterion, points: list, similarity: Similarit
         return points
     fx, fy = (similarity.factor(q) for q in (criterion.metric.x, criterion.metric.y))
     return [[x * fx, y * fy] for x, y in points]
-
-
-def tolerances_file() -> Path:
-    """The bundled CS-FSTD(H) tolerance file."""
-    return data_dir("requirements") / "cs-fstd-h.yaml"
 
 
 def disturbance_levels_file() -> Path:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import functools
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -27,7 +27,7 @@ from pydantic import (
 )
 
 from hqcert.errors import InputError
-from hqcert.model.files import read_yaml, validate
+from hqcert.model.files import read_yaml_with_overrides, validate
 from hqcert.resources import data_dir
 from hqcert.validation import find_by_id
 
@@ -436,6 +436,7 @@ class ToleranceLibrary(_Frozen):
     evtol_mapping: dict[Quantity, EvtolQuantity] = {}
     tests: tuple[FstdTest, ...] = Field(min_length=1)
     _file: Path | None = PrivateAttr(default=None)
+    _files: tuple[Path, ...] = PrivateAttr(default=())
 
     @field_validator("tests")
     @classmethod
@@ -468,6 +469,11 @@ class ToleranceLibrary(_Frozen):
         return self._file
 
     @property
+    def files(self) -> tuple[Path, ...]:
+        """Every file read by :func:`load_tolerances` (bundled first); empty when built in code."""
+        return self._files
+
+    @property
     def ids(self) -> tuple[str, ...]:
         """Test ids in file order."""
         return tuple(t.id for t in self.tests)
@@ -492,27 +498,35 @@ class ToleranceLibrary(_Frozen):
         return EvaluationContext(aliases=self.aliases, **options)
 
 
-def load_tolerances(path: str | os.PathLike | None = None) -> ToleranceLibrary:
-    """Read and validate a tolerance file.
+def load_tolerances(
+    path: str | os.PathLike | None = None, *, overrides: Sequence[str | os.PathLike] = ()
+) -> ToleranceLibrary:
+    """Read and validate a tolerance file, then the user's tolerance files.
 
     Parameters
     ----------
     path : path-like, optional
         The file; by default the bundled ``requirements/cs-fstd-h.yaml``.
+    overrides : sequence of path-like
+        Files read after it, in order (a plan's ``tolerances:``), each with ``tests`` (and
+        optionally ``sources``): a test with a known id replaces it, a new id is added.
 
     Returns
     -------
     ToleranceLibrary
-        The validated tests, with ``file`` the file read.
+        The validated tests, with ``file`` the file read first and ``files`` every file read.
 
     Raises
     ------
     InputError
-        When the file is missing or malformed, naming the file and the field.
+        When a file is missing or malformed, naming the file and the field.
     """
     file = data_dir("requirements") / TOLERANCE_FILE if path is None else Path(path)
-    library = validate(ToleranceLibrary, read_yaml(file), file=file)
+    extra = [Path(p) for p in overrides]
+    data, named = read_yaml_with_overrides(file, extra, "tests", merged=("sources",))
+    library = validate(ToleranceLibrary, data, file=named)
     library._file = file
+    library._files = (file, *extra)
     return library
 
 

@@ -68,11 +68,9 @@ def evaluate_cell(
     """
     rule = rule if rule is not None else ConfidenceRule()
     outcomes = tuple(outcomes)
+    items, weakest = _rests_on(required, outcomes, rests_on)
     cell = _Cell(
-        required,
-        _predicted_rating(outcomes),
-        _rests_on(required, outcomes, rests_on),
-        tuple(dict.fromkeys(conditions)),
+        required, _predicted_rating(outcomes), items, weakest, tuple(dict.fromkeys(conditions))
     )
     if not required.considered:
         status = NOT_CONSIDERED if required.kind == "not_considered" else NOT_ASSESSED
@@ -93,7 +91,7 @@ def evaluate_cell(
     summary = {
         "p_meet": p,
         "p_decision": decision if evidence.events else None,
-        "n_samples": evidence.n_joint if evidence.sampled and not evidence.marginal else None,
+        "n_samples": evidence.n_joint,
         "n_meet": evidence.n_meet,
         "rating_probabilities": _rating_distribution(outcomes, evidence.sampled),
         "combination": _combination_text(evidence, rule, required.rating),
@@ -110,6 +108,7 @@ class _Cell:
     required: RequiredRating
     predicted: str | None
     rests_on: tuple[str, ...]
+    rests_on_status: str | None
     conditions: tuple[str, ...]
 
     def result(self, status: str, reason: str | None, **numbers) -> CellResult:
@@ -129,6 +128,7 @@ class _Cell:
             status=status,
             reason=reason,
             rests_on=self.rests_on,
+            rests_on_status=self.rests_on_status,
             conditions=self.conditions,
             **fields,
         )
@@ -146,13 +146,21 @@ def _predicted_rating(outcomes: Sequence[CriterionOutcome]) -> str | None:
 
 def _rests_on(
     required: RequiredRating, outcomes: Sequence[CriterionOutcome], further: Sequence[str]
-) -> tuple[str, ...]:
-    """The non-sourced items the verdict rests on: the minimum, the criteria, the assumptions."""
+) -> tuple[tuple[str, ...], str | None]:
+    """The non-sourced items the verdict rests on (the minimum, the criteria, the assumptions)
+    and the weakest of their statuses (``illustrative`` before ``provisional``; None when every
+    item is sourced). An assumption counts as illustrative unless its text says provisional."""
     rests = list(further)
+    statuses = ["provisional" if "provisional" in item else "illustrative" for item in further]
     if required.status != "sourced":
         rests.insert(0, f"{required.key.phase} minimum ratings ({required.status})")
-    rests += [f"{o.criterion_id} ({o.status})" for o in outcomes if o.status != "sourced"]
-    return tuple(dict.fromkeys(rests))
+        statuses.append(required.status)
+    for o in outcomes:
+        if o.status != "sourced":
+            rests.append(f"{o.criterion_id} ({o.status})")
+            statuses.append(o.status)
+    weakest = next((s for s in ("illustrative", "provisional") if s in statuses), None)
+    return tuple(dict.fromkeys(rests)), weakest
 
 
 @dataclass(frozen=True)
@@ -196,15 +204,18 @@ def _evidence(
         )
     events: list[tuple[float, int]] = []
     n_meet = n_joint = None
+    deterministic = [c for o, c in zip(outcomes, criteria, strict=True) if not o.has_monte_carlo]
+    known_fail = [c for c in deterministic if c.p_meet == 0.0]
     if sampled:
         codes = np.stack([o.sample_levels for o in sampled])
         meets = np.all((codes >= 1) & (codes <= rank), axis=0)
+        if known_fail:  # a criterion that fails at its nominal Level fails in every sample
+            meets[:] = False
         n_joint, n_meet = int(meets.size), int(np.count_nonzero(meets))
         events.append((n_meet / n_joint, n_joint))
     for o, c in zip(outcomes, criteria, strict=True):
         if o.sample_levels is None and o.level_probabilities is not None:
             events.append((c.p_meet, o.n_samples))
-    deterministic = [c for o, c in zip(outcomes, criteria, strict=True) if not o.has_monte_carlo]
     return _Evidence(
         sampled=sampled,
         marginal=marginal,
@@ -212,7 +223,7 @@ def _evidence(
         n_meet=n_meet,
         n_joint=n_joint,
         deterministic=deterministic,
-        known_fail=[c for c in deterministic if c.p_meet == 0.0],
+        known_fail=known_fail,
         undefined=[c for c in deterministic if c.p_meet is None],
         level_adjusted=level_adjusted,
     )

@@ -4,6 +4,7 @@ the minimum rating of a cell with NOTE 2 (improbable combination) applied."""
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
 
@@ -13,7 +14,7 @@ from hqcert.criteria.library import Status
 from hqcert.errors import InputError
 from hqcert.mhqrm.inputs import CellKey, RequiredRating
 from hqcert.mhqrm.ratings import RATING_ORDER, Rating
-from hqcert.model.files import read_yaml, validate
+from hqcert.model.files import read_yaml_with_overrides, validate
 from hqcert.resources import data_dir
 
 MHQRM_FILE = "mhqrm-vtol2135.yaml"
@@ -262,13 +263,19 @@ class MhqrmDefinition(_Frozen):
         return RequiredRating(key, sem.minimum_rating_otherwise, "minimum", basis, **common)
 
 
-def load_mhqrm(path: str | os.PathLike | None = None) -> MhqrmDefinition:
-    """Read and validate an MHQRM matrix file.
+def load_mhqrm(
+    path: str | os.PathLike | None = None, *, overrides: Sequence[str | os.PathLike] = ()
+) -> MhqrmDefinition:
+    """Read and validate an MHQRM matrix file, then the user's table files.
 
     Parameters
     ----------
     path : path-like, optional
         The file; by default the bundled ``requirements/mhqrm-vtol2135.yaml``.
+    overrides : sequence of path-like
+        Files read after it, in order (a plan's ``mhqrm.table_files``), each with ``phases``
+        (and optionally ``documents``): a phase table of a known name replaces it, a new one is
+        added.
 
     Returns
     -------
@@ -280,7 +287,9 @@ def load_mhqrm(path: str | os.PathLike | None = None) -> MhqrmDefinition:
         When the file is missing or malformed, naming the file and the field.
     """
     file = Path(path) if path is not None else data_dir("requirements") / MHQRM_FILE
-    return validate(MhqrmDefinition, read_yaml(file), file=file)
+    extra = [Path(p) for p in overrides]
+    data, named = read_yaml_with_overrides(file, extra, "phases", merged=("documents",))
+    return validate(MhqrmDefinition, data, file=named)
 
 
 def required_rating(

@@ -7,9 +7,17 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from hqcert.errors import InputError
+from hqcert.formatting import format_number
 from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.mhqrm.inputs import CellKey, RequiredRating
-from hqcert.mhqrm.ratings import CELL_STATUSES, COMPLIANT, NOT_COMPLIANT, RESTS_ON_PROVISIONAL
+from hqcert.mhqrm.ratings import (
+    CELL_STATUSES,
+    COMPLIANT,
+    NOT_ASSESSED,
+    NOT_COMPLIANT,
+    NOT_CONSIDERED,
+    RESTS_ON_PROVISIONAL,
+)
 
 
 @dataclass(frozen=True)
@@ -60,9 +68,10 @@ class CellResult:
     p_decision : float or None
         The value compared with the confidence (``p_meet`` or its Wilson bound).
     n_samples : int or None
-        Monte Carlo samples of the joint estimate.
+        Monte Carlo samples of the joint estimate over the criteria with per-sample Levels.
     n_meet : int or None
-        Samples whose worst rating meets the minimum (joint estimate only; exact).
+        Of those, the samples whose worst rating meets the minimum (exact; 0 when a criterion
+        without samples fails at its nominal Level, which fails every sample).
     rating_probabilities : dict or None
         ``SAT``, ``ADQ``, ``CON`` and ``no_level`` (worse than Level 3 or undefined): the
         probabilities of the cell's worst rating, when known exactly (per-sample Levels for every
@@ -75,6 +84,8 @@ class CellResult:
         Why (not compliant, not assessed, not considered).
     rests_on : tuple of str
         Non-sourced items the verdict rests on.
+    rests_on_status : str or None
+        The weakest status among them (``illustrative`` before ``provisional``).
     open_items : tuple of str
         What the notes require that predicted-HQ criteria cannot show, and unmet expectations.
     links : tuple of dict
@@ -96,6 +107,7 @@ class CellResult:
     status: str
     reason: str | None
     rests_on: tuple[str, ...]
+    rests_on_status: str | None = None
     open_items: tuple[str, ...] = ()
     links: tuple[dict, ...] = ()
     conditions: tuple[str, ...] = ()
@@ -105,6 +117,27 @@ class CellResult:
     def met(self) -> bool:
         """Compliant, with or without provisional items."""
         return self.status in (COMPLIANT, RESTS_ON_PROVISIONAL)
+
+    @property
+    def label(self) -> str:
+        """The status in words; a compliant cell on non-sourced items names the weakest."""
+        if self.status == RESTS_ON_PROVISIONAL:
+            return f"compliant, rests on {self.rests_on_status or 'provisional'}"
+        return _LABELS[self.status]
+
+    @property
+    def evidence_text(self) -> str | None:
+        """The probability with the sample counts behind it, in words (None without one); the
+        same numbers as ``p_meet``, ``n_meet`` and ``n_samples``."""
+        if self.p_meet is None:
+            return None
+        text = f"P = {format_number(self.p_meet)}"
+        if self.n_meet is None or self.n_samples is None:
+            return text
+        counted = f"{self.n_meet} of {self.n_samples} samples meet {self.required.rating}"
+        if self.n_samples and abs(self.n_meet / self.n_samples - self.p_meet) > 1e-12:
+            counted += " on the sampled criteria, combined with the others"
+        return f"{text} ({counted})"
 
     def to_dict(self) -> dict:
         return {
@@ -121,13 +154,24 @@ class CellResult:
             "rating_probabilities": self.rating_probabilities,
             "combination": self.combination,
             "status": self.status,
+            "label": self.label,
+            "evidence_text": self.evidence_text,
             "reason": self.reason,
             "rests_on": list(self.rests_on),
+            "rests_on_status": self.rests_on_status,
             "open_items": list(self.open_items),
             "links": list(self.links),
             "conditions": list(self.conditions),
             "criteria": [c.to_dict() for c in self.criteria],
         }
+
+
+_LABELS = {
+    COMPLIANT: "compliant",
+    NOT_COMPLIANT: "NOT COMPLIANT",
+    NOT_ASSESSED: "not assessed",
+    NOT_CONSIDERED: "not considered",
+}
 
 
 def _counts(cells: Sequence[CellResult]) -> dict[str, int]:

@@ -106,3 +106,66 @@ def read_csv_table(
     if frame.empty:
         raise InputError("table has no rows", file=path)
     return frame
+
+
+def read_yaml_with_overrides(
+    base: Path, overrides: list[Path], collection: str, *, key: str = "id", merged=()
+) -> tuple[dict, Path]:
+    """A YAML mapping with the entries of ``collection`` replaced or added by later files.
+
+    Parameters
+    ----------
+    base : pathlib.Path
+        The file read first (a mapping).
+    overrides : list of pathlib.Path
+        Files read after it, in order: each holds ``collection`` (and optionally the mappings
+        named in ``merged``); an entry with a known ``key`` (a list of mappings) or a known name
+        (a mapping) replaces it in place, a new one is added.
+    collection : str
+        The top-level list or mapping that the files extend.
+    key : str
+        The identifying field of an entry of a list ``collection``.
+    merged : tuple of str
+        Further top-level mappings merged key by key (cited sources, documents).
+
+    Returns
+    -------
+    data : dict
+        The merged mapping (to be validated by the caller).
+    file : pathlib.Path
+        The file to name in a validation error: the last override, or ``base``.
+
+    Raises
+    ------
+    InputError
+        An override that is not a mapping, has unknown top-level keys or no ``collection``.
+    """
+    data = read_yaml(base)
+    if not isinstance(data, dict):
+        raise InputError(
+            f"expected a mapping at the top level, got {type(data).__name__}", file=base
+        )
+    for file in overrides:
+        extra = read_yaml(file)
+        if not isinstance(extra, dict) or collection not in extra:
+            raise InputError(f"expected a mapping with {collection!r}", file=file)
+        unknown = sorted(set(extra) - {collection, "schema_version", *merged})
+        if unknown:
+            raise InputError(f"unknown keys {unknown}", file=file, field=unknown[0])
+        for name in merged:
+            data[name] = {**data.get(name, {}), **extra.get(name, {})}
+        entries = extra[collection]
+        if isinstance(data[collection], dict):
+            data[collection] = {**data[collection], **entries}
+            continue
+        index = {e.get(key): i for i, e in enumerate(data[collection]) if isinstance(e, dict)}
+        items = list(data[collection])
+        for entry in entries if isinstance(entries, list) else ():
+            where = index.get(entry.get(key)) if isinstance(entry, dict) else None
+            if where is None:
+                index[entry.get(key) if isinstance(entry, dict) else None] = len(items)
+                items.append(entry)
+            else:
+                items[where] = entry
+        data[collection] = items
+    return data, (overrides[-1] if overrides else base)
