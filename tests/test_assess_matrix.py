@@ -9,6 +9,8 @@ import pytest
 
 from hqcert.cli.main import main
 
+pytestmark = pytest.mark.slow  # one CLI run of the plan (about 20 s) feeds every test
+
 PLAN = Path(__file__).parent / "data" / "plan-matrix.yaml"
 
 

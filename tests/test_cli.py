@@ -135,6 +135,7 @@ def test_plan_text_is_escaped_in_html(model_copy, tmp_path):
     assert "&lt;script&gt;alert(1)&lt;/script&gt; &amp; co" in html
 
 
+@pytest.mark.slow
 def test_same_inputs_and_epoch_give_identical_outputs(tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
     for name in ("a", "b"):

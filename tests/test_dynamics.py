@@ -192,6 +192,7 @@ def _zero_delay_model(model_folder):
     return load_model(model_folder)
 
 
+@pytest.mark.slow
 def test_batched_rk4_agrees_with_solve_ivp_on_a_doublet(model_copy):
     aircraft = _zero_delay_model(model_copy)
     result = trim(aircraft, TrimCondition(speed_m_s=6.0))

@@ -3,19 +3,12 @@
 import numpy as np
 import pytest
 
-from hqcert.dynamics.linearize import linearize_closed_loop
-from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.metrics import manoeuvres
 from hqcert.metrics.analytic import heave_from_linear, step_response
 from hqcert.metrics.bandwidth import bandwidth
 
 
-@pytest.fixture(scope="module")
-def hover(reference_aircraft):
-    point = trim(reference_aircraft, TrimCondition())
-    return point, linearize_closed_loop(reference_aircraft, point)
-
-
+@pytest.mark.slow
 def test_identified_response_matches_the_analytic_one_where_coherent(reference_aircraft, hover):
     point, linear = hover
     response = linear.siso_response("theta", "d_lon")
@@ -35,6 +28,7 @@ def test_identified_response_matches_the_analytic_one_where_coherent(reference_a
     assert result.bandwidth.omega_bw_rad_s == pytest.approx(analytic.omega_bw_rad_s, rel=0.03)
 
 
+@pytest.mark.slow
 def test_heave_fit_on_the_nonlinear_model_matches_the_linear_model(reference_aircraft, hover):
     point, linear = hover
     flown = manoeuvres.heave_study(reference_aircraft, point, amplitude_pct=2.0)
@@ -56,6 +50,7 @@ def test_small_pitch_quickness_matches_the_linear_step_response(reference_aircra
     assert study.amplitudes_pct[0] == pytest.approx(amplitude)
 
 
+@pytest.mark.slow
 def test_control_power_saturates_with_stick(reference_aircraft, hover):
     point, _ = hover
     full = manoeuvres.control_power(reference_aircraft, point, ("roll",), stick_pct=100.0)

@@ -92,6 +92,7 @@ def test_probability_of_a_case_on_a_boundary_converges_to_its_fraction():
     assert not coarse.converged and fine.converged
 
 
+@pytest.mark.slow
 def test_same_seed_same_numbers_for_any_batch_size_and_executor(tmp_path):
     study, design = study_of(spec_of(samples=96))
     serial = montecarlo.run(montecarlo.evaluate_linear, study, design, batch_size=96)

@@ -89,7 +89,7 @@ def test_wheel_from_sdist_runs_the_bundled_example(tmp_path):
         env=CLEAN_ENV,
         capture_output=True,
         text=True,
-        timeout=1200,
+        timeout=3600,  # the whole example; a shared machine can be slow
     )
     assert done.returncode == 0, done.stdout + done.stderr
     folder = run_dir / "reports" / "polimi-evtol-hover"

@@ -23,6 +23,8 @@ from hqcert.mhqrm.matrix import load_mhqrm
 from hqcert.report.write import render_html
 from report_results import EVIL, hand_built_results
 
+pytestmark = pytest.mark.browser
+
 # Records script errors, failed resource loads and console errors/warnings from the start, then
 # writes them with the rendered size of every <svg> into the DOM after the load event.
 PROBE = """<script>

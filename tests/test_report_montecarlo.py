@@ -269,6 +269,7 @@ def test_study_without_envelopes_attribute(monkeypatch):
     assert 'id="montecarlo"' in html and 'id="montecarlo-muad"' not in html
 
 
+@pytest.mark.slow
 def test_escaped_condition_names(monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     results = monte_carlo_results(condition=EVIL)
@@ -283,6 +284,7 @@ def test_two_renders_are_byte_identical(mc_html, monkeypatch):
     assert render_html(monte_carlo_results()) == mc_html  # results built and drawn again
 
 
+@pytest.mark.browser
 def test_browser_loads_the_monte_carlo_report(mc_html, tmp_path):
     from test_report_browser import _chromium, _probe
 
@@ -297,6 +299,7 @@ def test_browser_loads_the_monte_carlo_report(mc_html, tmp_path):
 # --- the files --------------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_csv_files_are_rendered_and_parse_back(mc_outputs, mc_results):
     assert list(mc_outputs) == [*OUTPUT_FILES, *CSV_NAMES]
     study = mc_results.uncertainty
@@ -316,6 +319,8 @@ def test_csv_files_are_rendered_and_parse_back(mc_outputs, mc_results):
     assert levels.shape == (MC_SAMPLES, 2)
 
 
+@pytest.mark.pdf
+@pytest.mark.slow
 def test_pdf_prints_the_monte_carlo_section(mc_outputs):
     reader = pypdf.PdfReader(io.BytesIO(mc_outputs["report.pdf"]))
     text = "\n".join(page.extract_text() for page in reader.pages)
@@ -324,6 +329,7 @@ def test_pdf_prints_the_monte_carlo_section(mc_outputs):
     assert reader.attachments["results.json"] == [mc_outputs["results.json"]]
 
 
+@pytest.mark.slow
 def test_write_outputs_writes_the_csv_files_byte_identically(
     mc_results, mc_outputs, tmp_path, monkeypatch
 ):

@@ -13,6 +13,8 @@ from hqcert.report.pdf import render_pdf
 from hqcert.report.write import render_html
 from report_results import hand_built_results
 
+pytestmark = [pytest.mark.pdf, pytest.mark.slow]
+
 EPOCH = "1700000000"  # 2023-11-14 22:13:20 UTC
 
 

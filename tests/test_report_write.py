@@ -41,6 +41,7 @@ def test_text_from_model_and_plan_files_is_escaped(results, monkeypatch):
     assert '<meta name="dcterms.created" content="2023-11-14T22:13:20Z">' in html
 
 
+@pytest.mark.slow
 def test_mhqrm_section_is_shown_when_present(results, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     assert 'id="mhqrm"' not in render_html(results)
@@ -57,6 +58,7 @@ def test_mhqrm_section_is_shown_when_present(results, monkeypatch):
     assert document["mhqrm"]["counts"]["not_compliant"] == 1
 
 
+@pytest.mark.slow
 def test_same_inputs_and_epoch_give_byte_identical_outputs(results, tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     a = write_outputs(results, tmp_path / "a")
@@ -68,6 +70,7 @@ def test_same_inputs_and_epoch_give_byte_identical_outputs(results, tmp_path, mo
     assert sorted(p.name for p in (tmp_path / "a").iterdir()) == sorted(OUTPUT_FILES)
 
 
+@pytest.mark.slow
 def test_failed_pdf_leaves_no_new_file(results, tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     out = tmp_path / "out"
@@ -88,6 +91,7 @@ def test_failed_pdf_leaves_no_new_file(results, tmp_path, monkeypatch):
     assert (out / "index.html").read_text() == "old report"
 
 
+@pytest.mark.slow
 def test_failed_write_removes_staged_files(results, tmp_path, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     files = render_outputs(results)

@@ -15,7 +15,8 @@ def _axes(ax, n: int):
         return ax
     import matplotlib.pyplot as plt
 
-    _, axes = plt.subplots(n, 1, sharex=n > 1, figsize=(6.0, 2.4 * n + 0.8), squeeze=False)
+    size = (6.0, 2.4 * n + 0.8)
+    _, axes = plt.subplots(n, 1, sharex=n > 1, figsize=size, squeeze=False, layout="constrained")
     return axes[0, 0] if n == 1 else axes[:, 0]
 
 
@@ -44,9 +45,10 @@ def bode(omega_rad_s, gain_db, phase_deg, ax=None, *, label=None, marks=()):
     for k, (name, omega) in enumerate(marks):
         if omega is None:
             continue
-        for axis in (ax_gain, ax_phase):
-            axis.axvline(omega, color=f"C{k + 1}", lw=0.8, ls="--")
-        ax_phase.annotate(name, (omega, 0.02), xycoords=("data", "axes fraction"), fontsize=7)
+        ax_gain.axvline(omega, color=f"C{k + 1}", lw=0.8, ls="--")
+        ax_phase.axvline(omega, color=f"C{k + 1}", lw=0.8, ls="--", label=f"{name} {omega:.3g}")
+    if any(omega is not None for _, omega in marks):
+        ax_phase.legend(fontsize=7, title="[rad/s]", title_fontsize=7, loc="lower left")
     ax_gain.set_ylabel("gain [dB]")
     ax_phase.set_ylabel("phase [deg]")
     ax_phase.set_xlabel("ω [rad/s]")
