@@ -346,3 +346,28 @@ def test_missing_reader_names_the_extra(logs, monkeypatch, kind, module):
     monkeypatch.setitem(sys.modules, module, None)
     with pytest.raises(InputError, match=r"pip install 'hqcert\[logs\]'"):
         load_record(logs[kind][0], list(SIGNALS[kind]))
+
+
+def test_several_outputs_give_a_simo_result(roll_record, tmp_path, capsys):
+    """Two outputs of one input: the second is the first doubled, so its gain is 6.02 dB higher
+    and its phase the same; each output gets its CSV table (``{output}``)."""
+    frame = pd.read_csv(roll_record)
+    frame["p2 [deg/s]"] = 2.0 * frame["p [deg/s]"]
+    record = tmp_path / "roll2.csv"
+    frame.to_csv(record, index=False)
+    (tmp_path / "roll2.csv.yaml").write_text(
+        (roll_record.parent / "roll_sweep.csv.yaml").read_text()
+    )
+    table = tmp_path / "frf_{output}.csv"
+    argv = ["identify", str(record), "--input", "stick", "--output", "p", "p2", "--band", "1", "20"]
+    assert main([*argv, "--json", "--csv", str(table)]) == 0
+    data = json.loads(capsys.readouterr().out)
+    first, second = data["outputs"]
+    assert (first["output"], second["output"]) == ("p", "p2")
+    gain = np.array(second["gain_db"]) - np.array(first["gain_db"])
+    assert np.allclose(gain, 20 * np.log10(2.0), atol=1e-9)
+    assert np.allclose(second["phase_deg"], first["phase_deg"], atol=1e-9)
+    written = pd.read_csv(tmp_path / "frf_p2.csv")
+    assert np.allclose(written["gain_db"], second["gain_db"], rtol=1e-8)
+    assert main([*argv, "--csv", str(tmp_path / "one.csv")]) == 2
+    assert "must contain {output}" in capsys.readouterr().err

@@ -10,7 +10,8 @@ The top-level namespace is the public API, verbs over data in the style of pytho
 
 Files: :func:`load_model`, :func:`load_linear`, :func:`save_linear`, :func:`load_plan`,
 :func:`load_criteria`. Analysis: :func:`trim`, :func:`linearize`, :func:`bandwidth`,
-:func:`modes`, :func:`quickness`, :func:`identify`, :func:`assess`. Types:
+:func:`modes`, :func:`quickness`, :func:`identify`, :func:`identify_flight` (from flight logs),
+:func:`assess`. Types:
 :class:`LinearModel` (``from_statespace`` / ``to_statespace`` for python-control),
 :class:`TrimCondition`, :class:`InputError`, :class:`AnalysisError`. Results are frozen and
 have ``to_dict()``; tabular ones ``to_frame()`` (pandas), drawable ones ``plot(ax=None)``.
@@ -42,6 +43,7 @@ _PUBLIC = {
     "modes": "hqcert.api",
     "quickness": "hqcert.api",
     "identify": "hqcert.metrics.identification",
+    "identify_flight": "hqcert.flightdata.identify",
     "assess": "hqcert",  # the callable package hqcert.assess (runs hqcert.api.assess)
     "LinearModel": "hqcert.model.linear",
     "TrimCondition": "hqcert.dynamics.trim",
