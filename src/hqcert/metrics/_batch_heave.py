@@ -29,12 +29,7 @@ import numpy as np
 import scipy.linalg
 
 from hqcert.metrics import _batch_reasons as R
-from hqcert.metrics._channels import (
-    LoopAlgebra,
-    pade_delays,
-    pade_polynomials,
-    pade_unit_realization,
-)
+from hqcert.metrics._channels import LoopAlgebra, pade_delays
 from hqcert.metrics._heave_fit import fit_first_order_steps
 from hqcert.metrics.time_domain import (
     _MIN_FIT_POINTS,
@@ -42,6 +37,7 @@ from hqcert.metrics.time_domain import (
     _NOISE_FACTOR,
     _grid_tol,
 )
+from hqcert.model.pade import pade_polynomials, pade_unit_realization
 
 MARKOV_RTOL = 1e-9
 CONTOUR_POINTS = 16

@@ -25,11 +25,11 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
-import control
 import numpy as np
 from scipy.sparse.csgraph import connected_components
 
 from hqcert.model.linear import MODAL_CONDITION_LIMIT
+from hqcert.model.pade import pade_polynomials, pade_unit_realization
 
 #: Poles equal to this relative tolerance are evaluated as one pole with the summed residue.
 MERGE_RTOL = 1e-12
@@ -458,38 +458,6 @@ def _resolvent_entries(block: _Block, s: np.ndarray, derivative: bool, which=Non
 
 
 # ----------------------------------------------------------------------------- delays
-@functools.lru_cache(maxsize=16)
-def pade_polynomials(order: int) -> tuple[np.ndarray, np.ndarray]:
-    """Numerator and monic denominator of the Padé approximant of ``e^(-p)``, in ``p = s τ``."""
-    num, den = control.pade(1.0, order)
-    num = np.asarray(num, dtype=float) / den[0]
-    den = np.asarray(den, dtype=float) / den[0]
-    num = np.concatenate([np.zeros(den.size - num.size), num])
-    num.setflags(write=False)
-    den.setflags(write=False)
-    return num, den
-
-
-@functools.lru_cache(maxsize=16)
-def pade_unit_realization(order: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """Controllable canonical form of the Padé approximant for ``τ = 1`` (A, B, C, D).
-
-    For a delay ``τ`` the realization ``(A/τ, B/τ, C, D)`` has the same transfer function as
-    :func:`hqcert.model.linear._pade_ss` and entries of order ``1/τ`` instead of ``1/τ^order``.
-    """
-    num, den = pade_polynomials(order)
-    a = np.zeros((order, order))
-    a[0] = -den[1:]
-    a[1:, :-1] = np.eye(order - 1)
-    b = np.zeros((order, 1))
-    b[0, 0] = 1.0
-    d = float(num[0])
-    c = (num[1:] - d * den[1:])[None, :]
-    for array in (a, b, c):
-        array.setflags(write=False)
-    return a, b, c, d
-
-
 def exact_delays(omega_rad_s: np.ndarray, tau_s: np.ndarray) -> np.ndarray:
     """``e^(-j ω τ_k)`` per channel: ``omega`` (n_s, q) or (q,), ``tau`` (n_s, k) → (k, n_s, q)."""
     omega = np.asarray(omega_rad_s, dtype=float)

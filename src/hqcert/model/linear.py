@@ -30,6 +30,7 @@ import numpy as np
 
 from hqcert.axes import AXES, RESPONSE_TYPES
 from hqcert.errors import InputError
+from hqcert.model.pade import pade_realization
 from hqcert.validation import PADE_ORDER_RANGE, count
 
 MODAL_CONDITION_LIMIT = 1e8
@@ -370,7 +371,7 @@ class LinearModel:
         a, b, c, d = self.A, self.B[:, :m], self.C[:p], self.D[:p, :m]
         state_names = list(self.state_names)
         if k:
-            blocks = [_pade_ss(delay.delay_s, pade_order) for delay in self.internal_delays]
+            blocks = [pade_realization(delay.delay_s, pade_order) for delay in self.internal_delays]
             a, b, c, d = _close_delay_channels(self.A, self.B, self.C, self.D, p, m, blocks)
             for delay, block in zip(self.internal_delays, blocks, strict=True):
                 state_names += [f"pade:{delay.name}:{i}" for i in range(block[0].shape[0])]
@@ -385,7 +386,7 @@ class LinearModel:
             name=self.name,
         )
         if input_delays and any(s.delay_s > 0 for s in self.inputs):
-            pre = [_pade_ss(s.delay_s, pade_order) for s in self.inputs]
+            pre = [pade_realization(s.delay_s, pade_order) for s in self.inputs]
             a_in, b_in, c_in, d_in = _block_diag_ss(pre)
             names_in = [
                 f"pade:input:{s.name}:{i}"
@@ -485,26 +486,6 @@ def _plant_response(a, b, c, d, omega: np.ndarray) -> np.ndarray:
         return np.broadcast_to(d.astype(complex), (omega.size, *d.shape)).copy()
     resolvent = 1j * omega[:, None, None] * np.eye(n)[None] - a[None]
     return c[None] @ np.linalg.solve(resolvent, np.broadcast_to(b, (omega.size, *b.shape))) + d
-
-
-@functools.lru_cache(maxsize=256)
-def _pade_ss(delay_s: float, order: int):
-    """Padé approximant of ``e^(-s delay)`` in controllable canonical form (A, B, C, D)."""
-    if delay_s == 0.0:
-        return np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0)), np.ones((1, 1))
-    num, den = control.pade(delay_s, order)
-    num = np.asarray(num, dtype=float) / den[0]
-    den = np.asarray(den, dtype=float) / den[0]
-    n = den.size - 1
-    num = np.concatenate([np.zeros(n + 1 - num.size), num])
-    a = np.zeros((n, n))
-    a[0] = -den[1:]
-    a[1:, :-1] = np.eye(n - 1)
-    b = np.zeros((n, 1))
-    b[0, 0] = 1.0
-    d = num[0]
-    c = (num[1:] - d * den[1:])[None, :]
-    return a, b, c, np.array([[d]])
 
 
 def _block_diag_ss(blocks):
