@@ -397,3 +397,20 @@ def test_plan_condition_passes_lift_rotor_choice_and_motors_off():
     assert condition.motors_off == ("R2L",) and condition.lift_rotors == "powered"
     stopped = FlightCondition(name="y", speed_m_s=14.0, lift_rotors="stopped").trim_condition()
     assert stopped.lift_rotors == "stopped"
+
+
+@pytest.mark.slow
+def test_corridor_cli_table_plot_and_bad_input(tmp_path, capsys):
+    from hqcert.cli.main import main
+
+    plot = tmp_path / "corridor.png"
+    assert main(["corridor", str(REFERENCE_MODEL), "--speed-m-s", "12", "--plot", str(plot)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[1].split()[:3] == ["12", "-5.0", "2.5"]
+    assert "pusher negative thrust / lift rotor below omega_min; theta 6.2" in out[1]
+    assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert main(["corridor", str(REFERENCE_MODEL), "--speed-m-s", "-1"]) == 2
+    assert "speeds_m_s must be >= 0" in capsys.readouterr().err
+    args = ["trim", str(REFERENCE_MODEL), "--speed-m-s", "0", "--lift-rotors", "stopped"]
+    assert main(args) == 2
+    assert "needs speed_m_s > 0" in capsys.readouterr().err
