@@ -414,3 +414,12 @@ def test_corridor_cli_table_plot_and_bad_input(tmp_path, capsys):
     args = ["trim", str(REFERENCE_MODEL), "--speed-m-s", "0", "--lift-rotors", "stopped"]
     assert main(args) == 2
     assert "needs speed_m_s > 0" in capsys.readouterr().err
+
+
+def test_public_trim_takes_the_lift_rotor_choice():
+    import hqcert
+
+    result = hqcert.trim(REFERENCE_MODEL, speed_m_s=14.0, lift_rotors="stopped")
+    assert result.lift_rotors == "stopped" and result.condition.lift_rotors == "stopped"
+    off = hqcert.trim(REFERENCE_MODEL, speed_m_s=12.0, motors_off=["R2L", "R2R"])
+    assert off.stopped_rotors == ("R2L", "R2R")

@@ -42,6 +42,8 @@ def trim(
     altitude_m: float = 0.0,
     pitch_deg: float | None = None,
     interference: bool | None = None,
+    lift_rotors: str = "powered",
+    motors_off: Sequence[str] = (),
 ) -> TrimResult:
     """Trim an aircraft at a steady flight condition.
 
@@ -64,6 +66,11 @@ def trim(
         Prescribed pitch attitude in forward flight [deg] (the pusher is solved).
     interference : bool, optional
         Rotor-wake interference on or off; default as the model file says.
+    lift_rotors : {"powered", "stopped", "auto"}
+        Lift rotors turning, or stopped (wing-borne: attitudes, pusher and control surfaces
+        solved); ``auto``: powered when that trims, otherwise stopped.
+    motors_off : sequence of str
+        With the lift rotors powered: lift motors switched off.
 
     Returns
     -------
@@ -82,10 +89,19 @@ def trim(
         "altitude_m": altitude_m,
         "pitch_deg": pitch_deg,
         "interference": interference,
+        "lift_rotors": lift_rotors,
+        "motors_off": tuple(motors_off),
+    }
+    defaults = {
+        **dict.fromkeys(fields, 0.0),
+        "pitch_deg": None,
+        "interference": None,
+        "lift_rotors": "powered",
+        "motors_off": (),
     }
     if condition is None:
         condition = TrimCondition(**fields)
-    elif fields != {**dict.fromkeys(fields, 0.0), "pitch_deg": None, "interference": None}:
+    elif fields != defaults:
         raise InputError("give either a TrimCondition or its fields as keywords, not both")
     return trim_module.trim(as_aircraft(aircraft), condition)
 
