@@ -20,6 +20,7 @@ import numpy as np
 
 from hqcert.dynamics.control_laws import COMMANDS, SENSED, control_law_system
 from hqcert.dynamics.vehicle import (
+    STATE_INDEX,
     Vehicle,
     climb_rate_m_s,
     rigid_body_derivative,
@@ -29,11 +30,13 @@ from hqcert.model.aircraft import ControlLaws
 
 PILOT_INPUTS = ("d_lon", "d_lat", "d_ped", "d_col", "d_push")
 PILOT_UNITS = ("% stick", "% stick", "% stick", "% stick", "% pusher throttle")
+#: State indices of the sensed signals but the climb rate (which is computed).
+_SENSED_STATES = [STATE_INDEX[name] for name in SENSED[:-1]]
 
 
 def sensed_signals(x: np.ndarray) -> np.ndarray:
     """The sensed signals theta, q, phi, p, r, h_dot of states (n_s, n) [rad, rad/s, m/s]."""
-    return np.column_stack([x[:, 7], x[:, 4], x[:, 6], x[:, 3], x[:, 5], climb_rate_m_s(x)])
+    return np.column_stack([x[:, _SENSED_STATES], climb_rate_m_s(x)])
 
 
 def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:

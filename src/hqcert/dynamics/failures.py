@@ -53,7 +53,7 @@ from hqcert.dynamics.closed_loop import ClosedLoopVehicle, TrimPoint
 from hqcert.dynamics.integrate import TimeHistory, simulate_rk4
 from hqcert.dynamics.mixer import effectiveness_matrix
 from hqcert.dynamics.trim import TrimCondition, TrimResult, closed_loop_at, trim
-from hqcert.dynamics.vehicle import N_RIGID, build_vehicle
+from hqcert.dynamics.vehicle import N_RIGID, STATE_INDEX, build_vehicle
 from hqcert.errors import AnalysisError, InputError
 from hqcert.model.aircraft import (
     AttitudeCommandLaw,
@@ -705,9 +705,10 @@ def failure_transient(
     reference = np.zeros(nominal.n_states)
     reference[: nominal.n_vehicle] = result.point.x_vehicle
     dev = x - reference
-    att = np.degrees(np.abs(dev[:, 6:9]))
-    rates = np.degrees(np.abs(dev[:, 3:6]))
-    height_loss = float(max(0.0, np.max(x[after, 11] - x[after][0, 11])))
+    att = np.degrees(np.abs(dev[:, [STATE_INDEX[s] for s in ("phi", "theta", "psi")]]))
+    rates = np.degrees(np.abs(dev[:, [STATE_INDEX[s] for s in ("p", "q", "r")]]))
+    down = STATE_INDEX["z_d"]
+    height_loss = float(max(0.0, np.max(x[after, down] - x[after][0, down])))
     inside = (att[:, :2].max(axis=1) <= attitude_band_deg) & (rates.max(axis=1) <= rate_band_deg_s)
     recover, reason = _recovery(t, inside, t_fail_s, hold_s)
     departed = np.flatnonzero(after & (att[:, :2].max(axis=1) > departure_deg))

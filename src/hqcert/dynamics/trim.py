@@ -29,6 +29,7 @@ from hqcert.dynamics.atmosphere import GRAVITY_M_S2
 from hqcert.dynamics.closed_loop import ClosedLoopVehicle, TrimPoint, allocate
 from hqcert.dynamics.vehicle import (
     N_RIGID,
+    STATE_INDEX,
     Vehicle,
     build_vehicle,
     rigid_body_derivative,
@@ -268,11 +269,12 @@ def _body_state(condition: TrimCondition, theta: float, phi: float) -> tuple[np.
     wrapped = [(c + np.pi) % (2 * np.pi) - np.pi for c in candidates]
     alpha = min(wrapped, key=lambda c: abs(c - (theta - gamma)))
     x = np.zeros(N_RIGID)
-    x[0], x[2] = speed * np.cos(alpha), speed * np.sin(alpha)
-    x[3] = -turn * np.sin(theta)
-    x[4] = turn * np.sin(phi) * np.cos(theta)
-    x[5] = turn * np.cos(phi) * np.cos(theta)
-    x[6], x[7] = phi, theta
+    i = STATE_INDEX
+    x[i["u"]], x[i["w"]] = speed * np.cos(alpha), speed * np.sin(alpha)
+    x[i["p"]] = -turn * np.sin(theta)
+    x[i["q"]] = turn * np.sin(phi) * np.cos(theta)
+    x[i["r"]] = turn * np.cos(phi) * np.cos(theta)
+    x[i["phi"]], x[i["theta"]] = phi, theta
     return x, float(alpha)
 
 
@@ -398,8 +400,8 @@ def _result(
     return TrimResult(
         condition=condition,
         interference=bool(vehicle.interference),
-        theta_deg=float(np.degrees(x[7])),
-        phi_deg=float(np.degrees(x[6])),
+        theta_deg=float(np.degrees(x[STATE_INDEX["theta"]])),
+        phi_deg=float(np.degrees(x[STATE_INDEX["phi"]])),
         alpha_deg=float(np.degrees(alpha)),
         point=TrimPoint(x, virtual, push),
         rotor_names=vehicle.rotor_names,
@@ -556,7 +558,7 @@ def _limit_hint(vehicle: Vehicle, x: np.ndarray) -> str:
     push = x[vehicle.pusher_slice]
     for i, name in enumerate(vehicle.pusher_names):
         advance, ct, _ = vehicle.pusher_tables[i]
-        j = x[0] / max(push[i] / (2 * np.pi) * vehicle.pusher_diameter_m[i], 1e-9)
+        j = x[STATE_INDEX["u"]] / max(push[i] / (2 * np.pi) * vehicle.pusher_diameter_m[i], 1e-9)
         if push[i] < 0.0 or (ct[-1] < 0.0 and j > np.interp(0.0, -ct, advance)):
             problems.append(
                 f"pusher {name} would need negative thrust (windmilling at J {min(j, 99):.2f}, "
@@ -595,8 +597,9 @@ def _check_limits(
     push = x[vehicle.pusher_slice]
     for i, name in enumerate(vehicle.pusher_names):
         if push[i] < 0:
+            pitch_deg = np.degrees(x[STATE_INDEX["theta"]])
             raise AnalysisError(
-                f"cannot trim at {condition.speed_m_s} m/s with pitch {np.degrees(x[7]):.1f} "
+                f"cannot trim at {condition.speed_m_s} m/s with pitch {pitch_deg:.1f} "
                 f"deg: pusher {name} would need negative thrust; prescribe a lower pitch attitude "
                 "or solve the pitch attitude"
             )

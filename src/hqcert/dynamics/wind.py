@@ -42,6 +42,7 @@ from typing import Literal, Protocol
 
 import numpy as np
 
+from hqcert.dynamics.vehicle import STATE_INDEX
 from hqcert.errors import InputError
 from hqcert.validation import finite_float, positive_float
 
@@ -85,7 +86,7 @@ class Wind(Protocol):
 
 def ned_to_body(x: np.ndarray, vectors_ned: np.ndarray) -> np.ndarray:
     """Rotate NED vectors (n, 3) into the body axes of states ``x`` (n, >= 9) (Euler 3-2-1)."""
-    phi, theta, psi = x[:, 6], x[:, 7], x[:, 8]
+    phi, theta, psi = (x[:, STATE_INDEX[name]] for name in ("phi", "theta", "psi"))
     sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
     spsi, cpsi = np.sin(psi), np.cos(psi)
     n, e, d = vectors_ned[:, 0], vectors_ned[:, 1], vectors_ned[:, 2]
@@ -219,7 +220,7 @@ class SteadyWind:
         )
 
     def air_motion(self, t, x: np.ndarray) -> AirMotion:
-        height = self.height_agl_m - x[:, 11]
+        height = self.height_agl_m - x[:, STATE_INDEX["z_d"]]
         return AirMotion(ned_to_body(x, self.velocity_ned_m_s(height)))
 
     def for_sample(self, i: int) -> SteadyWind:
