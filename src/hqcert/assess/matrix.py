@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from hqcert.assess.kinds import kind_of
 from hqcert.errors import InputError
 from hqcert.mhqrm.evaluate import evaluate_matrix
 from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
@@ -114,9 +115,8 @@ def _rests_on(plan, condition, disturbance: str, assumptions: list[str]) -> list
 
 
 def _disturbance(result, base, section) -> str | None:
-    if base is not None and base.metric == "turbulence":
-        return base.level
-    return section.calm_air_as
+    level = None if base is None else kind_of(base).disturbance(base)
+    return section.calm_air_as if level is None else level
 
 
 def _outcome(result, n_samples: int | None) -> CriterionOutcome:

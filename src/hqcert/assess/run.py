@@ -9,12 +9,14 @@ from __future__ import annotations
 import dataclasses
 import functools
 import hashlib
+from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
-from hqcert.assess.cruise import bare_airframe_modes, judge_mode
+from hqcert.assess.cruise import bare_airframe_modes
 from hqcert.assess.disturbances import transient_values, turbulence_response
+from hqcert.assess.kinds import Measured, kind_of
 from hqcert.assess.log import RunLog
 from hqcert.assess.matrix import assess_mhqrm
 from hqcert.assess.plan import Plan, TransientCheck, load_plan
@@ -27,7 +29,7 @@ from hqcert.assess.results import (
     limits_data,
 )
 from hqcert.assess.uncertainty import RunOptions, apply_overrides, run_uncertainty, with_probability
-from hqcert.axes import ATTITUDE_AXES, AXES, response_type
+from hqcert.axes import ATTITUDE_AXES, response_type
 from hqcert.criteria.library import (
     CriteriaLibrary,
     Criterion,
@@ -36,7 +38,6 @@ from hqcert.criteria.library import (
     evaluate,
     load_criteria,
 )
-from hqcert.criteria.modes import axis_mode
 from hqcert.criteria.similarity import (
     AS_FULL_SIZE,
     Similarity,
@@ -97,6 +98,12 @@ class ConditionEvidence:
         self.linear = linearize_closed_loop(aircraft, self.trim)
         self.modes = tuple(modes(self.linear, pade_order=plan.settings.pade_order))
         self.unstable = unstable_reason(self.modes)
+        # the evidence the checks here ask for, by name, in plan order
+        self.requests: dict[str, dict] = defaultdict(dict)
+        for check in plan.checks:
+            if check.condition == self.name:
+                for name, request in kind_of(check).requests(check).items():
+                    self.requests[name][request] = None
 
     def analytic_bandwidth(self, axis: str, band_rad_s) -> BandwidthResult:
         output, pilot_input = ATTITUDE_AXES[axis]
@@ -111,13 +118,7 @@ class ConditionEvidence:
 
     @functools.cached_property
     def identified(self) -> dict:
-        axes = sorted(
-            {
-                c.axis
-                for c in self.plan.checks
-                if c.metric == "bandwidth" and c.source == "identified" and c.condition == self.name
-            }
-        )
+        axes = sorted(self.requests["identified_bandwidth"])
         expected = {a: self.analytic_bandwidth(a, (0.1, 300.0)) for a in axes}
         self.log.stage(f"fly frequency sweeps ({', '.join(axes)}) at {self.where}")
         return manoeuvres.identified_bandwidth(self.aircraft, self.trim, tuple(axes), expected)
@@ -151,15 +152,8 @@ class ConditionEvidence:
     @functools.cache  # noqa: B019
     def turbulence(self, records: int, duration_s: float) -> dict[str, dict]:
         """Every turbulence level the plan asks for here with these settings, one batch."""
-        levels = tuple(
-            dict.fromkeys(
-                c.level
-                for c in self.plan.checks
-                if c.metric == "turbulence"
-                and c.condition == self.name
-                and (c.records, c.duration_s) == (records, duration_s)
-            )
-        )
+        wanted = (records, duration_s)
+        levels = tuple(level for key, level in self.requests["turbulence"] if key == wanted)
         self.log.stage(
             f"fly {records} turbulence records of {duration_s:g} s per level "
             f"({', '.join(levels)}) at {self.where}"
@@ -312,7 +306,7 @@ def _inputs(
         records.append(input_file("uncertainty", folder / plan.uncertainty_file, folder))
     if plan.failures is not None:
         records.append(input_file("failures", folder / plan.failures.file, folder))
-    if any(c.metric == "turbulence" for c in plan.checks):
+    if any("disturbance levels" in kind_of(c).input_files for c in plan.checks):
         records.append(input_file("disturbance levels", disturbance_levels_file(), folder))
     records += [input_file("criteria", f, folder) for f in library.files]
     if plan.fidelity:
@@ -414,24 +408,37 @@ def _transient_check(spec, case, aircraft, conditions, library, similarity) -> C
         gate=transient.gate,
     )
     criterion = library.get(check.criterion)
-    values, detail = transient_values(
-        aircraft, case, conditions[transient.condition].trim_condition()
-    )
-    level = evaluate(criterion, similarity.full_scale(values))
-    reason = detail.get("reason")
-    if values["peak_attitude_change_deg"] == np.inf:
-        reason = (
-            f"{level.reason}: departs {detail['time_to_depart_s']:.2f} s after the failure "
-            "(attitude change beyond 30 deg)"
-        )
-    result = _verdict(check, criterion, level, values, detail, [], reason, None, None, similarity)
+    flown = _FlownTransient(aircraft, case, conditions[transient.condition].trim_condition())
+    measured = kind_of(check).measure(check, flown, _judge(criterion, similarity), criterion)
+    result = _verdict(check, criterion, measured, similarity)
     return dataclasses.replace(result, failure=case.id)
+
+
+@dataclasses.dataclass(frozen=True)
+class _FlownTransient:
+    """The evidence of a failure transient: the sudden failure flown from the nominal trim."""
+
+    aircraft: Aircraft
+    case: object
+    trim_condition: object
+
+    def transient(self) -> tuple[dict, dict]:
+        return transient_values(self.aircraft, self.case, self.trim_condition)
+
+
+def _judge(criterion: Criterion, similarity: Similarity):
+    """The Level of values as computed: the criterion's Level of their full-scale equivalents."""
+
+    def judge(values, row=None) -> LevelResult:
+        return evaluate(criterion, similarity.full_scale(values), row=row)
+
+    return judge
 
 
 def _not_computed(check, criterion: Criterion, why: str, similarity: Similarity) -> CheckResult:
     values = dict.fromkeys(criterion.inputs)
-    level = evaluate(criterion, values)
-    return _verdict(check, criterion, level, values, {}, [], why, None, None, similarity)
+    measured = Measured(values, evaluate(criterion, values), {}, [], why)
+    return _verdict(check, criterion, measured, similarity)
 
 
 def run_plan_fidelity(
@@ -458,156 +465,23 @@ def run_plan_fidelity(
 
 
 def _run_check(check, evidence: ConditionEvidence, library: CriteriaLibrary) -> CheckResult:
-    """One check at one condition: the metric as computed, judged at full scale when the plan
-    states a similarity rule."""
+    """One check at one condition: no Level on an unstable closed loop, else its kind's measure,
+    judged at full scale when the plan states a similarity rule."""
     criterion = library.get(check.criterion)
     similarity = load_similarity(evidence.plan.similarity)
-
-    def judge(values, row=None) -> LevelResult:
-        return evaluate(criterion, similarity.full_scale(values), row=row)
-
-    analytic = identified = None
-    points: list[list[float]] = []
-    row = None
-    reason = None
     if evidence.unstable is not None:
-        values, detail, reason = dict.fromkeys(criterion.inputs), {}, evidence.unstable
-        level = judge(values)
-    elif check.metric == "bandwidth":
-        analytic = evidence.analytic_bandwidth(check.axis, check.band_rad_s)
-        metric = analytic
-        if check.source == "identified":
-            identified = evidence.identified[check.axis]
-            metric = identified.bandwidth
-            detail = {"analytic": analytic.to_dict(), "identified": identified.to_dict()}
-            reason = "; ".join(identified.flags) or None
-        else:
-            detail = analytic.to_dict()
-        values = {
-            "omega_bw_rad_s": None if metric is None else metric.omega_bw_rad_s,
-            "tau_p_s": None if metric is None else metric.tau_p_s,
-        }
-        if identified is not None and identified.flags:
-            values = dict.fromkeys(values)
-        level = judge(values)
-        reason = reason or (None if metric is None else metric.reason)
-        points = (
-            [[values["omega_bw_rad_s"], values["tau_p_s"]]] if None not in values.values() else []
-        )
-    elif check.metric == "quickness":
-        study = evidence.quickness(check.axis, tuple(check.changes_deg))
-        detail = study.to_dict()
-        level, values, points = _worst_point(judge, study)
-    elif check.metric == "control_power":
-        power = evidence.control_power[check.axis]
-        detail, row = power.to_dict(), check.agility
-        values = {"achievable_rate_deg_s": power.rate_deg_s}
-        level = judge(values, row=row)
-    elif check.metric == "damping":
-        mode, why = axis_mode(evidence.modes, check.axis)
-        if mode is None:
-            mode, why = _subsidence(evidence.modes, check.axis, why)
-        values = dict.fromkeys(criterion.inputs)
-        if mode is not None:
-            values = {
-                "zeta": mode.zeta,
-                "omega_n_rad_s": mode.omega_n_rad_s,
-                "sigma_rad_s": mode.real,
-                "omega_d_rad_s": abs(mode.imag),
-            }
-            values = {k: values[k] for k in criterion.inputs}
-        detail = {"mode": None if mode is None else mode.to_dict(), "selection": why}
-        level = judge(values)
-        reason = None if mode is not None else why
-    elif check.metric == "mode":
-        judged = judge_mode(criterion, evidence.bare_airframe_modes)
-        values = {k: judged.quantities[k] for k in criterion.inputs}
-        detail = {
-            "mode": None if judged.chosen is None else judged.chosen.to_dict(),
-            "selection": judged.mode_reason,
-        }
-        level, reason = judge(values), judged.mode_reason
-    elif check.metric == "heave":
-        fit = evidence.heave(check.step_pct)
-        detail = fit.to_dict()
-        values = {"t_hdot_eq_s": fit.t_hdot_eq_s, "tau_hdot_eq_s": fit.tau_hdot_eq_s}
-        level = judge(values)
-        reason = fit.reason
-    elif check.metric == "turbulence":
-        detail = evidence.turbulence(check.records, check.duration_s)[check.level]
-        name = {"attitude_rms": "attitude_rms_deg", "saturation": "saturated_fraction"}
-        values = {name[check.quantity]: detail[name[check.quantity]]}
-        level = judge(values)
-        if not np.isfinite(values[name[check.quantity]]):
-            reason = f"{level.reason}: a turbulence record departs (attitude change beyond 30 deg)"
-    else:  # coupling
-        coupling = getattr(evidence.coupling, check.direction)
-        detail = coupling.to_dict()
-        values = {"off_axis_attitude_ratio": coupling.off_axis_attitude_ratio}
-        level = judge(values)
-        reason = coupling.reason
-    return _verdict(
-        check, criterion, level, values, detail, points, reason, analytic, identified, similarity
-    )
-
-
-def _subsidence(all_modes: tuple[Mode, ...], axis: str, why: str) -> tuple[Mode | None, str]:
-    """Without an oscillatory mode on the axis, its dominant stable real mode (ζ = 1)."""
-    states = AXES[axis].states
-    real = [
-        (sum(p for s, p in m.dominant_states if s in states), m)
-        for m in all_modes
-        if m.imag == 0.0 and m.real < 0.0
-    ]
-    share, mode = max(real, key=lambda sm: sm[0], default=(0.0, None))
-    if mode is None or share == 0.0:
-        return None, why
-    return mode, (
-        f"{why}; the axis responds through the real mode λ = {mode.real:.4g} 1/s "
-        f"(share {share:.2f} of {', '.join(states)}), damping ratio 1"
-    )
-
-
-def _worst_point(judge, study) -> tuple[LevelResult, dict, list]:
-    """Level of a point series: the worst point decides (undefined if any is undefined).
-
-    ``judge(values)`` gives the Level of one point's values (as computed)."""
-    results, points = [], []
-    for p in study.points:
-        values = {"attitude_change_min_deg": p.min_change_deg, "quickness_per_s": p.q_per_s}
-        results.append((judge(values), values))
-        if None not in values.values():
-            points.append([values["attitude_change_min_deg"], values["quickness_per_s"]])
-    undefined = [r for r, _ in results if r.level is None]
-    worst = (
-        undefined[0]
-        if undefined
-        else max(
-            results,
-            key=lambda rv: (
-                rv[0].level,
-                -(rv[0].margin_pct if rv[0].margin_pct is not None else 0.0),
-            ),
-        )[0]
-    )
-    worst_values = next(v for r, v in results if r is worst)
-    return worst, worst_values, points
+        return _not_computed(check, criterion, evidence.unstable, similarity)
+    judge = _judge(criterion, similarity)
+    measured = kind_of(check).measure(check, evidence, judge, criterion)
+    return _verdict(check, criterion, measured, similarity)
 
 
 def _verdict(
-    check,
-    criterion,
-    level: LevelResult,
-    values,
-    detail,
-    points,
-    reason,
-    analytic,
-    identified,
-    similarity: Similarity = AS_FULL_SIZE,
+    check, criterion: Criterion, measured: Measured, similarity: Similarity = AS_FULL_SIZE
 ) -> CheckResult:
-    """The check's result; ``level`` is the Level of ``values`` at full scale (``similarity``),
-    chart ``points`` are given as computed and reported at full scale."""
+    """The check's result; ``measured.level`` is the Level of its values at full scale
+    (``similarity``), chart points are given as computed and reported at full scale."""
+    level, values, reason = measured.level, measured.values, measured.reason
     if level.level is None:
         reason = reason or level.reason
     passed = level.level is not None and level.level <= check.required_level
@@ -619,9 +493,7 @@ def _verdict(
         id=check.id,
         metric=check.metric,
         condition=check.condition,
-        axis=getattr(check, "axis", None)
-        or getattr(check, "direction", None)
-        or ("heave" if check.metric == "heave" else "attitude"),
+        axis=kind_of(check).axis(check),
         criterion_id=criterion.id,
         criterion_title=criterion.title,
         required_level=check.required_level,
@@ -637,10 +509,10 @@ def _verdict(
         passed=passed,
         chart=chart_data(criterion),
         limits=limits_data(criterion, level.row),
-        points=_full_scale_points(criterion, points, similarity),
-        detail=detail,
-        analytic=analytic,
-        identified=None if identified is None else identified.identified,
+        points=_full_scale_points(criterion, measured.points, similarity),
+        detail=measured.detail,
+        analytic=measured.analytic,
+        identified=measured.identified,
     )
 
 

@@ -25,10 +25,10 @@ import numpy as np
 import pandas as pd
 import pydantic
 
+from hqcert.assess.kinds import kind_of
 from hqcert.assess.log import RunLog
 from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, response_type
 from hqcert.criteria.library import CriteriaLibrary, levels
-from hqcert.criteria.modes import axis_mode
 from hqcert.criteria.similarity import AS_FULL_SIZE, load_similarity
 from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
@@ -41,8 +41,6 @@ from hqcert.uncertainty.parametric import from_aircraft, resolve
 from hqcert.uncertainty.sampling import seed_streams
 from hqcert.uncertainty.spec import UncertaintySpec
 
-#: Checks the linear batch answers, and the metric columns each criterion input reads.
-LINEAR_CHECKS = ("bandwidth", "damping", "heave")
 #: Joint samples at which the additive parametric model is checked against exact models.
 INTERACTION_SAMPLES = 4
 
@@ -160,10 +158,8 @@ def run_uncertainty(
         ev = evidence[condition.name]
         modes = {}
         for c in checks:
-            if c.metric == "damping":
-                mode, _ = axis_mode(ev.modes, c.axis)
-                if mode is not None:
-                    modes[c.id] = complex(mode.real, mode.imag)
+            if (pole := kind_of(c).tracked_mode(c, ev.modes)) is not None:
+                modes[c.id] = pole
         tracked[condition.name] = list(dict.fromkeys(modes.values()))
         parametric = from_aircraft(
             aircraft,
@@ -172,7 +168,8 @@ def run_uncertainty(
             design.distributions,
             joint_values=design.values[:INTERACTION_SAMPLES],
         )
-        bands = [c.band_rad_s for c in checks if c.metric == "bandwidth"] or [DEFAULT_BAND_RAD_S]
+        bands = [b for c in checks if (b := kind_of(c).band_rad_s(c)) is not None]
+        bands = bands or [DEFAULT_BAND_RAD_S]
         study = montecarlo.LinearStudy(
             parametric,
             tuple(sorted(_response_types(aircraft).items())),
@@ -203,7 +200,11 @@ def run_uncertainty(
         tracked[condition.name] = {k: tracked[condition.name].index(v) for k, v in modes.items()}
         envelopes[condition.name] = muad_envelopes(parametric, design)
         if spec.sensitivity.sobol:
-            columns = {c.id: _columns(c, tracked[condition.name]) for c in checks if _linear(c)}
+            columns = {
+                c.id: kind_of(c).sample_columns(c, tracked[condition.name])
+                for c in checks
+                if _linear(c)
+            }
             sobol[condition.name] = sobol_study(study, design, spec, columns)
     flown = _sampled_quickness(plan, aircraft, evidence, design, spec, options)
     similarity = load_similarity(plan.similarity)
@@ -265,7 +266,7 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
     )
     out = {}
     for check in plan.checks:
-        if check.metric != "quickness":
+        if kind_of(check).sampled(check) != "flown":
             continue
         study = montecarlo.QuicknessStudy(
             aircraft,
@@ -424,7 +425,8 @@ def sobol_study(study, design, spec, columns: dict) -> dict:
 
 
 def _linear(check) -> bool:
-    return check.metric in LINEAR_CHECKS and getattr(check, "source", "analytic") == "analytic"
+    """Whether the batched linear metrics sample the check."""
+    return kind_of(check).sampled(check) == "linear"
 
 
 def _response_types(aircraft) -> dict[str, str]:
@@ -436,37 +438,15 @@ def _response_types(aircraft) -> dict[str, str]:
 _COLUMN_TRANSFORM = {"omega_d_rad_s": np.abs}
 
 
-def _columns(check, tracked: dict[str, int]) -> dict[str, str] | str:
-    """Criterion input → metric column, or the reason the check is not sampled."""
-    if check.metric == "bandwidth":
-        axis = check.axis
-        return {"omega_bw_rad_s": f"{axis}.omega_bw_rad_s", "tau_p_s": f"{axis}.tau_p_s"}
-    if check.metric == "damping":
-        if check.id not in tracked:
-            return "no nominal mode of the axis to follow through the samples"
-        i = tracked[check.id]
-        return {
-            "zeta": f"mode.{i}.zeta",
-            "omega_n_rad_s": f"mode.{i}.omega_n_rad_s",
-            "sigma_rad_s": f"mode.{i}.real_1_s",
-            "omega_d_rad_s": f"mode.{i}.imag_rad_s",
-        }
-    return {"t_hdot_eq_s": "heave.t_hdot_eq_s", "tau_hdot_eq_s": "heave.tau_hdot_eq_s"}
-
-
 def _check_probability(
     check, library, frame, tracked, design, spec, similarity=AS_FULL_SIZE
 ) -> CheckProbability:
     """P(Level) of a linear-model check; the sampled values judged (and kept) at full scale."""
+    kind = kind_of(check)
     if not _linear(check):
-        why = (
-            "identified from flown sweeps: its analytic counterpart carries the probability"
-            if check.metric == "bandwidth"
-            else "a flown (nonlinear) metric: sampled only for quickness, when the study varies "
-            "inertias or motor time constants and nonlinear_samples > 0"
-        )
+        why = kind.not_sampled_reason(check)
         return CheckProbability(check.id, "none", None, None, None, None, (), why)
-    columns = _columns(check, tracked)
+    columns = kind.sample_columns(check, tracked)
     if isinstance(columns, str):
         return CheckProbability(check.id, "none", None, None, None, None, (), columns)
     criterion = library.get(check.criterion)
@@ -485,7 +465,7 @@ def _check_probability(
     stats = level_probabilities(sampled, spec.convergence_half_width, unstable)
     at_least = stats.at_least[str(check.required_level)]
     drivers = _drivers(design, sampled, values)
-    source = "linear model" + (" heave fit" if check.metric == "heave" else "")
+    source = kind.sample_source(check)
     return CheckProbability(
         check.id,
         f"{source}, {sampled.size} samples",

@@ -19,6 +19,7 @@ import jinja2
 import numpy as np
 from markupsafe import Markup
 
+from hqcert.assess.kinds import KINDS
 from hqcert.assess.results import AssessmentResults, CheckResult
 from hqcert.formatting import format_number, format_quantity, unit_of
 from hqcert.report.corridor_figures import corridor_svg
@@ -221,6 +222,7 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
         pci=_pci,
         pci2=_pci2,
         p_meet=_p_meet,
+        renderers={name: k.renderer for name, k in KINDS.items() if k.renderer},
         generated=moment.strftime("%Y-%m-%d %H:%M:%S UTC"),
         created_iso=moment.strftime("%Y-%m-%dT%H:%M:%SZ"),
     )
