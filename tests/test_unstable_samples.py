@@ -161,3 +161,30 @@ def test_metric_distributions_leave_out_the_diverging_samples():
     assert out["pitch.omega_bw_rad_s"]["max"] == 4.0 and out["pitch.omega_bw_rad_s"]["mean"] == 3.0
     assert out["max_real_part_1_s"]["max"] == 0.92 and out["max_real_part_1_s"]["n_defined"] == 4
     assert "unstable" not in out
+
+
+def test_every_batched_metric_of_an_unstable_sample_carries_the_unstable_reason():
+    """x' = -x - 2 x(t - τ): stable for τ = 0.1 s, unstable beyond τ = 2π/(3√3) ≈ 1.21 s."""
+    from hqcert.metrics.batch import batch_analytic_metrics
+    from hqcert.metrics.stability import UNSTABLE_TEXT
+    from hqcert.model.linear import InternalDelay, LinearModel, Signal
+    from hqcert.model.linear_batch import LinearModelBatch
+
+    def model(tau_s):
+        return LinearModel(
+            name="delayed loop",
+            A=np.array([[-1.0]]),
+            B=np.array([[0.0, 1.0]]),
+            C=np.array([[1.0], [-2.0]]),
+            D=np.zeros((2, 2)),
+            states=(Signal("x", "-"),),
+            inputs=(Signal("u", "-"),),
+            outputs=(Signal("x", "-"),),
+            internal_delays=(InternalDelay("loop", tau_s),),
+        )
+
+    batch = LinearModelBatch.from_models([model(0.1), model(2.0)])
+    result = batch_analytic_metrics(batch, {}, tracked_modes=[-1.0])
+    assert result.values["unstable"].tolist() == [False, True]
+    assert list(result.reason("mode.0.real_1_s")) == ["", UNSTABLE_TEXT]
+    assert list(result.reason("mode.0.zeta")) == ["", UNSTABLE_TEXT]

@@ -1,7 +1,10 @@
-"""Reason codes of the batched linear metrics: why a value is undefined (NaN) or how it was set.
+"""The vocabulary of reasons of the linear metrics (scalar and batched): why a value is
+undefined (NaN / None) or how it was set.
 
 Code 0 means the value is defined with nothing to add; every other code indexes
-:data:`REASONS`.
+:data:`REASONS`. :data:`CLOSED_LOOP_UNSTABLE` marks every metric of a sample whose closed loop
+is unstable (:mod:`hqcert.metrics.stability`): its numbers are not meaningful and it gets no
+Level.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ HEAVE_FEW_POINTS = 11
 HEAVE_NO_MOVE = 12
 HEAVE_FIT_FAILED = 13
 MODE_ZERO = 14
+CLOSED_LOOP_UNSTABLE = 15
 
 #: Reason texts, indexed by code.
 REASONS: tuple[str, ...] = (
@@ -41,4 +45,5 @@ REASONS: tuple[str, ...] = (
     "vertical rate does not move from trim after the collective step",
     "least-squares heave fit did not converge",
     "zero eigenvalue: damping ratio undefined",
+    "closed loop unstable: metrics are not meaningful",
 )

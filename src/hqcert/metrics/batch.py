@@ -439,8 +439,11 @@ class _Plan:
                 values[f"mode.{i}.{quantity}"] = value
                 codes[f"mode.{i}.{quantity}"] = np.zeros(n_s, dtype=np.uint8)
             codes[f"mode.{i}.zeta"][omega_n == 0.0] = R.MODE_ZERO
+        unstable = unstable_poles(self.spectrum_max)
+        for key in values:  # every metric of an unstable sample: not meaningful
+            codes[key][unstable & (codes[key] == R.DEFINED)] = R.CLOSED_LOOP_UNSTABLE
         values["max_real_part_1_s"] = self.spectrum_max
         codes["max_real_part_1_s"] = np.zeros(n_s, dtype=np.uint8)
-        values["unstable"] = unstable_poles(self.spectrum_max)
+        values["unstable"] = unstable
         codes["unstable"] = np.zeros(n_s, dtype=np.uint8)
         return values, codes, {"heave_fast": self.heave_fast}

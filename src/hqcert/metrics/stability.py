@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from hqcert.metrics import _batch_reasons as R
+
 #: An eigenvalue with a real part above this [1/s] is unstable (it doubles in less than
 #: ln 2 / 1e-6 s ≈ 8 days; numerical zeros of neutral modes stay far below it).
 UNSTABLE_REAL_PART_1_S = 1e-6
 #: Why the metrics of an unstable closed loop are undefined.
-UNSTABLE_TEXT = "closed loop unstable: metrics are not meaningful"
+UNSTABLE_TEXT = R.REASONS[R.CLOSED_LOOP_UNSTABLE]
 
 
 def unstable_poles(eigenvalues) -> np.ndarray:
