@@ -1,7 +1,7 @@
 # CS-FSTD(H) helicopter FSTD validation tests and tolerances, applied to eVTOL model fidelity.
 #
-# Every test, check and number below is re-expressed from the project reference
-# cs-fstd-h-tolerances.yaml (46 tests; the values of FAA 14 CFR Part 60 Appendix C Table C2A,
+# Every test, check and number below is re-expressed from the public sources
+# FAA-Part-60-C2A (46 tests; the values of FAA 14 CFR Part 60 Appendix C Table C2A,
 # which shares its JAR-FSTD H lineage with EASA CS-FSTD(H)). hqcert.fidelity.tolerances reads the
 # file (load_tolerances) and applies it (band, compare_time_history, evaluate_test, free_response,
 # dynamic_stability, transport_delay).
@@ -44,8 +44,8 @@ title: >-
   Helicopter FSTD validation tests and tolerances (FAA 14 CFR Part 60 App. C Table C2A; numbers
   corroborated for EASA CS-FSTD(H) by an FTD-1 QTG tool)
 reference: >-
-  hqcert reference facts cs-fstd-h-tolerances.yaml (shared reference), with fidelity.md for the
-  rules that apply them.
+  FAA 14 CFR Part 60 Appendix C, Table C2A (FAA-Part-60-C2A), applied with the rules of
+  SysID-practice.
 notes:
   - >-
     Test ids follow Part 60 App. C; CS-FSTD(H) uses the same scheme with roman sub-items
@@ -131,7 +131,7 @@ control_dynamics:
   amplitude_note: >-
     The reference's method block prints "T_An: 0.10 of A1": every overshoot tolerance is a
     fraction of A1, the first overshoot's reference amplitude. The 2.a.5 row (first overshoot
-    +-10 %, second and later +-20 %) and fidelity.md ("first overshoot +-10 % of A1, later ones
+    +-10 %, second and later +-20 %) and SysID-practice ("first overshoot +-10 % of A1, later ones
     +-20 %") give the fractions: T_A1 0.10 for A1 and T_An 0.20 of A1 for A2, A3, ...; set T_An
     to 0.1 to apply the printed method value to the later overshoots too.
   overdamped_time_to_90pct_tolerance: 0.1
@@ -153,7 +153,7 @@ evtol_mapping:
       Collective lever or heave (vertical) command inceptor position, % of its travel. Where a
       check gives the position in in (mm), give the inceptor position in that unit. For a
       fixed-pitch, variable-RPM vehicle whose augmented heave inceptor trims at neutral, each
-      rotor's throttle (% of its maximum speed) is its collective: the founding study compares
+      rotor's throttle (% of its maximum speed) is its collective: the PoliMi-eVTOL study compares
       per-rotor throttle with this ±5 % band, one check per rotor (hqcert.fidelity.cards).
   torque:
     evtol_quantity: total_shaft_power

@@ -2,7 +2,7 @@
 #
 # MOC VTOL.2135 names the three atmospheric disturbance levels of its rating matrix but defines
 # no gust or turbulence values for them ("The exact values of the gusts are currently not defined
-# for each AD level", as quoted secondarily; see the shared reference mhqrm.yaml). Every number
+# for each AD level", as quoted secondarily; MOC-VTOL.2135-secondary). Every number
 # below is therefore an APPLICANT ASSUMPTION: the MIL-F-8785C low-altitude turbulence model with
 # the reference winds W20 its light / moderate / severe curves use. Replace them with the values
 # agreed with the authority; keep `source`, `status` and `status_note` up to date.
@@ -23,9 +23,9 @@ documents:
   MOC-VTOL.2135: >-
     EASA Means of Compliance with SC-VTOL, MOC VTOL.2135 (MHQRM); defines the disturbance levels
     by name only.
-  mhqrm.yaml: >-
-    hqcert shared reference mhqrm.yaml, dimensions.atmospheric_disturbance (the example
-    assumption W20 = 15 / 30 / 45 kt, sigma_w ~ 0.1 W20, confidence low).
+  MOC-VTOL.2135-secondary: >-
+    Public secondary sources quoting EASA MOC VTOL.2135 (MHQRM matrices, dimensions and their
+    definitions).
 note: >-
   MOC VTOL.2135 gives no gust values for its disturbance levels; the W20 values and the
   turbulence model are the applicant's stated assumption, not regulatory values.
@@ -36,7 +36,7 @@ turbulence:
   sigma_w_over_w20: 0.1
   height_floor_ft: 10.0
   height_ceiling_ft: 1000.0
-  source: MIL-F-8785C section 3.7 (low-altitude model) via mhqrm.yaml
+  source: MIL-F-8785C section 3.7 (low-altitude model) via MOC-VTOL.2135-secondary
   status: provisional
   status_note: >-
     L_w = h, L_u = L_v = h / (0.177 + 0.000823 h)^1.2, sigma_u / sigma_w = sigma_v / sigma_w =
@@ -46,24 +46,24 @@ turbulence:
 levels:
   light:
     w20_kt: 15
-    source: mhqrm.yaml (example assumption after MIL-F-8785C)
+    source: MOC-VTOL.2135-secondary (example assumption after MIL-F-8785C)
     status: illustrative
     status_note: >-
-      Unverified applicant assumption (mhqrm.yaml: confidence low): MOC VTOL.2135 defines no
+      Unverified applicant assumption (MOC-VTOL.2135-secondary: confidence low): MOC VTOL.2135 defines no
       gust value for the level. Not a regulatory value; agree it with the authority.
   moderate:
     w20_kt: 30
-    source: mhqrm.yaml (example assumption after MIL-F-8785C)
+    source: MOC-VTOL.2135-secondary (example assumption after MIL-F-8785C)
     status: illustrative
     status_note: >-
-      Unverified applicant assumption (mhqrm.yaml: confidence low): MOC VTOL.2135 defines no
+      Unverified applicant assumption (MOC-VTOL.2135-secondary: confidence low): MOC VTOL.2135 defines no
       gust value for the level. Not a regulatory value; agree it with the authority.
   severe:
     w20_kt: 45
-    source: mhqrm.yaml (example assumption after MIL-F-8785C)
+    source: MOC-VTOL.2135-secondary (example assumption after MIL-F-8785C)
     status: illustrative
     status_note: >-
-      Unverified applicant assumption (mhqrm.yaml: confidence low): MOC VTOL.2135 defines no
+      Unverified applicant assumption (MOC-VTOL.2135-secondary: confidence low): MOC VTOL.2135 defines no
       gust value for the level. Not a regulatory value; agree it with the authority.
 
 shear:

@@ -13,11 +13,11 @@
 #
 # Sweeps are designed per run from the expected omega_BW and omega_180 of the response
 # (hqcert.ftm.signals.design_sweep): band 0.5 omega_BW to 2.5 omega_180, record at least 5 periods
-# of the lowest frequency (fidelity.md, "Frequency-response identification practice": "from about
+# of the lowest frequency (SysID-practice, "Frequency-response identification practice": "from about
 # 0.5 omega_BW to 2-2.5 omega_180; record length >= 4-5 periods of the lowest frequency; two or
 # more sweeps per axis, trim held by the control laws").
 #
-# Status of an entry, with the words of hq-criteria.md: sourced = the manoeuvre is defined in a
+# Status of an entry, with the words of HQ-secondary: sourced = the manoeuvre is defined in a
 # public document or two independent secondary sources; provisional = a single secondary source;
 # illustrative = no source for the manoeuvre, a reasonable test design so the pipeline runs.
 
@@ -26,20 +26,21 @@ documents:
   ADS-33E-PRF: >-
     Handling Qualities Requirements for Military Rotorcraft, ADS-33E-PRF, US Army, 29 Feb 2000
     (supersedes ADS-33D-PRF; distribution unlimited); superseded by MIL-DTL-32742.
-  hq-criteria.md: >-
-    hqcert reference facts "Predicted-HQ criteria: definitions and numbers" (shared reference
-    hq-criteria.md).
-  fidelity.md: >-
-    hqcert reference facts "Model fidelity: tolerances and metrics" (shared reference
-    fidelity.md), including frequency-response identification practice.
-  cs-fstd-h-tolerances.yaml: >-
-    hqcert reference table of helicopter FSTD validation tests (FAA 14 CFR Part 60 Appendix C
-    Table C2A, lineage of EASA CS-FSTD(H)).
-  seed-vehicle.md: >-
-    hqcert reference facts on the reference small lift+cruise eVTOL and its founding study.
+  HQ-secondary: >-
+    Secondary handling-qualities literature summarising ADS-33E-PRF and MIL-F-8785C (textbooks
+    and papers), each number marked sourced / provisional / illustrative.
+  SysID-practice: >-
+    Frequency-domain identification practice for rotorcraft (M. B. Tischler, R. K. Remple,
+    Aircraft and Rotorcraft System Identification, AIAA), with the CS-FSTD(H) tolerance rules.
+  FAA-Part-60-C2A: >-
+    FAA 14 CFR Part 60 Appendix C, Table C2A: helicopter FSTD validation tests and tolerances
+    (the lineage of EASA CS-FSTD(H)).
+  PoliMi-eVTOL: >-
+    Aerodynamic Model Development and Fidelity Assessment for eVTOL Predicted Handling Qualities,
+    Politecnico di Milano (the reference small lift+cruise eVTOL).
 
 ftms:
-  # Small amplitude: frequency sweeps for bandwidth and phase delay (hq-criteria.md §2).
+  # Small amplitude: frequency sweeps for bandwidth and phase delay (HQ-secondary).
   - id: ftm.pitch.sweep.hover
     title: Pitch frequency sweep, hover
     axis: pitch
@@ -49,11 +50,11 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.bandwidth.pitch.hover.tracking, ads33e.bandwidth.pitch.hover.other_mte]
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design); hq-criteria.md §2
+      SysID-practice, Frequency-response identification practice (sweep design); HQ-secondary
       (bandwidth and phase delay from the attitude response)
     status: provisional
     status_note: >-
-      Band and record-length rule from a single reference (fidelity.md); the rule says "about"
+      Band and record-length rule from a single reference (SysID-practice); the rule says "about"
       0.5 omega_BW and "2-2.5" omega_180, encoded as 0.5 and 2.5. Fly two or more sweeps per axis.
       The 10 % amplitude, the 2-period dwell and the half-period fades are test-design choices.
 
@@ -66,11 +67,11 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.bandwidth.roll.hover.tracking, ads33e.bandwidth.roll.hover.other_mte]
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design); hq-criteria.md §2
+      SysID-practice, Frequency-response identification practice (sweep design); HQ-secondary
       (bandwidth and phase delay from the attitude response)
     status: provisional
     status_note: >-
-      Band and record-length rule from a single reference (fidelity.md); the rule says "about"
+      Band and record-length rule from a single reference (SysID-practice); the rule says "about"
       0.5 omega_BW and "2-2.5" omega_180, encoded as 0.5 and 2.5. Fly two or more sweeps per axis.
       The 10 % amplitude, the 2-period dwell and the half-period fades are test-design choices.
 
@@ -83,11 +84,11 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.bandwidth.yaw.hover.tracking, ads33e.bandwidth.yaw.hover.other_mte]
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design); hq-criteria.md §2
+      SysID-practice, Frequency-response identification practice (sweep design); HQ-secondary
       (bandwidth and phase delay from the heading response)
     status: provisional
     status_note: >-
-      Band and record-length rule from a single reference (fidelity.md); the rule says "about"
+      Band and record-length rule from a single reference (SysID-practice); the rule says "about"
       0.5 omega_BW and "2-2.5" omega_180, encoded as 0.5 and 2.5. Fly two or more sweeps per axis.
       The 10 % amplitude, the 2-period dwell and the half-period fades are test-design choices.
 
@@ -100,7 +101,7 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: []
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design), applied to the
+      SysID-practice, Frequency-response identification practice (sweep design), applied to the
       height response to collective
     status: illustrative
     status_note: >-
@@ -121,11 +122,11 @@ ftms:
       - ads33e.bandwidth.pitch.forward_flight.tracking
       - ads33e.bandwidth.pitch.forward_flight.other_mte
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design); hq-criteria.md §2;
-      6 m/s is the test speed of the founding study (seed-vehicle.md)
+      SysID-practice, Frequency-response identification practice (sweep design); HQ-secondary;
+      6 m/s is the test speed of the PoliMi-eVTOL study (PoliMi-eVTOL)
     status: provisional
     status_note: >-
-      Band and record-length rule from a single reference (fidelity.md). The speed is the founding
+      Band and record-length rule from a single reference (SysID-practice). The speed is the PoliMi-eVTOL
       study's condition, not a standard value; the references give no speed boundary between the
       hover/low-speed and forward-flight charts, so confirm against the standard which chart
       applies at 6 m/s. The 10 % amplitude, the dwell and the fades are test-design choices.
@@ -141,17 +142,17 @@ ftms:
       - ads33e.bandwidth.roll.forward_flight.tracking
       - ads33e.bandwidth.roll.forward_flight.other_mte
     source: >-
-      fidelity.md, Frequency-response identification practice (sweep design); hq-criteria.md §2;
-      6 m/s is the test speed of the founding study (seed-vehicle.md)
+      SysID-practice, Frequency-response identification practice (sweep design); HQ-secondary;
+      6 m/s is the test speed of the PoliMi-eVTOL study (PoliMi-eVTOL)
     status: provisional
     status_note: >-
-      Band and record-length rule from a single reference (fidelity.md). The speed is the founding
+      Band and record-length rule from a single reference (SysID-practice). The speed is the PoliMi-eVTOL
       study's condition, not a standard value; the references give no speed boundary between the
       hover/low-speed and forward-flight charts, so confirm against the standard which chart
       applies at 6 m/s. The 10 % amplitude, the dwell and the fades are test-design choices.
 
   # Moderate amplitude: attitude quickness from rapid attitude changes of increasing size without
-  # control reversal (hq-criteria.md §3): a series of rectangular pulses, one run per amplitude.
+  # control reversal (HQ-secondary): a series of rectangular pulses, one run per amplitude.
   - id: ftm.pitch.quickness_pulses.hover
     title: Pitch attitude-quickness pulse series, hover
     axis: pitch
@@ -160,10 +161,10 @@ ftms:
     metrics: [quickness]
     mte_class: [tracking, all_other]
     criteria: [ads33e.quickness.pitch.hover]
-    source: hq-criteria.md §3 (quickness from rapid attitude changes without control reversal)
+    source: HQ-secondary (quickness from rapid attitude changes without control reversal)
     status: provisional
     status_note: >-
-      Measurement procedure from a single secondary source (hq-criteria.md §3). Pulse width and
+      Measurement procedure from a single secondary source (HQ-secondary). Pulse width and
       amplitudes are test-design choices; extend the series until the attitude changes span the
       chart extent (pitch 5-30 deg).
 
@@ -175,10 +176,10 @@ ftms:
     metrics: [quickness]
     mte_class: [tracking, all_other]
     criteria: [ads33e.quickness.roll.hover]
-    source: hq-criteria.md §3 (quickness from rapid attitude changes without control reversal)
+    source: HQ-secondary (quickness from rapid attitude changes without control reversal)
     status: provisional
     status_note: >-
-      Measurement procedure from a single secondary source (hq-criteria.md §3). Pulse width and
+      Measurement procedure from a single secondary source (HQ-secondary). Pulse width and
       amplitudes are test-design choices; extend the series until the attitude changes span the
       chart extent (roll 10-50 deg).
 
@@ -190,14 +191,14 @@ ftms:
     metrics: [quickness]
     mte_class: [tracking, all_other]
     criteria: [ads33e.quickness.yaw.hover.tracking, ads33e.quickness.yaw.hover.other_mte]
-    source: hq-criteria.md §3 (quickness from rapid attitude changes without control reversal)
+    source: HQ-secondary (quickness from rapid attitude changes without control reversal)
     status: provisional
     status_note: >-
-      Measurement procedure from a single secondary source (hq-criteria.md §3). Pulse width and
+      Measurement procedure from a single secondary source (HQ-secondary). Pulse width and
       amplitudes are test-design choices; extend the series until the heading changes span the
       chart extent (heading 10-60 deg).
 
-  # Heave response to a collective step, attitudes held; fit of the first 5 s (hq-criteria.md §6).
+  # Heave response to a collective step, attitudes held; fit of the first 5 s (HQ-secondary).
   - id: ftm.heave.step.hover
     title: Collective step, hover (height response)
     axis: heave
@@ -207,13 +208,13 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.heave.hover]
     record_s: 5.0
-    source: hq-criteria.md §6 (collective step in hover, attitudes held, first 5 s fitted)
+    source: HQ-secondary (collective step in hover, attitudes held, first 5 s fitted)
     status: sourced
     status_note: >-
-      Manoeuvre and 5 s fit window sourced (hq-criteria.md §6). The 10 % step size is a
+      Manoeuvre and 5 s fit window sourced (HQ-secondary). The 10 % step size is a
       test-design choice: keep it small enough for the first-order fit.
 
-  # Large amplitude: control power, the achievable rate in each direction (hq-criteria.md §4).
+  # Large amplitude: control power, the achievable rate in each direction (HQ-secondary).
   - id: ftm.pitch.control_power_steps.hover
     title: Pitch control power, full-stick steps both ways, hover
     axis: pitch
@@ -222,10 +223,10 @@ ftms:
     metrics: [control_power]
     mte_class: [tracking, all_other]
     criteria: [ads33e.control_power.pitch.hover]
-    source: hq-criteria.md §4 (minimum achievable rate, hover/low speed, rate response types)
+    source: HQ-secondary (minimum achievable rate, hover/low speed, rate response types)
     status: provisional
     status_note: >-
-      The criterion is provisional (hq-criteria.md §4); the reference does not describe the input,
+      The criterion is provisional (HQ-secondary); the reference does not describe the input,
       full control travel in each direction is the test design that reaches the achievable rate.
       The agility row is chosen when the result is judged.
 
@@ -237,10 +238,10 @@ ftms:
     metrics: [control_power]
     mte_class: [tracking, all_other]
     criteria: [ads33e.control_power.roll.hover]
-    source: hq-criteria.md §4 (minimum achievable rate, hover/low speed, rate response types)
+    source: HQ-secondary (minimum achievable rate, hover/low speed, rate response types)
     status: provisional
     status_note: >-
-      The criterion is provisional (hq-criteria.md §4); the reference does not describe the input,
+      The criterion is provisional (HQ-secondary); the reference does not describe the input,
       full control travel in each direction is the test design that reaches the achievable rate.
       The agility row is chosen when the result is judged.
 
@@ -252,15 +253,15 @@ ftms:
     metrics: [control_power]
     mte_class: [tracking, all_other]
     criteria: [ads33e.control_power.yaw.hover]
-    source: hq-criteria.md §4 (minimum achievable rate, hover/low speed, rate response types)
+    source: HQ-secondary (minimum achievable rate, hover/low speed, rate response types)
     status: provisional
     status_note: >-
-      The criterion is provisional (hq-criteria.md §4); the reference does not describe the input,
+      The criterion is provisional (HQ-secondary); the reference does not describe the input,
       full control travel in each direction is the test design that reaches the achievable rate.
       The agility row is chosen when the result is judged.
 
   # Interaxis coupling, hover: peak off-axis attitude within 4 s over the on-axis attitude at 4 s,
-  # for aggressive/tracking MTEs (hq-criteria.md §7).
+  # for aggressive/tracking MTEs (HQ-secondary).
   - id: ftm.pitch.coupling_step.hover
     title: Pitch step for pitch-to-roll coupling, hover
     axis: pitch
@@ -271,10 +272,10 @@ ftms:
     agility: aggressive
     criteria: [ads33e.coupling.pitch_to_roll.hover.tracking]
     record_s: 4.0
-    source: hq-criteria.md §7 (off-axis attitude ratio within 4 s)
+    source: HQ-secondary (off-axis attitude ratio within 4 s)
     status: provisional
     status_note: >-
-      Ratio and 4 s window from a single secondary source (hq-criteria.md §7), for aggressive and
+      Ratio and 4 s window from a single secondary source (HQ-secondary), for aggressive and
       tracking MTEs. The reference does not describe the input: the step and its 25 % size are
       test-design choices.
 
@@ -288,10 +289,10 @@ ftms:
     agility: aggressive
     criteria: [ads33e.coupling.roll_to_pitch.hover.tracking]
     record_s: 4.0
-    source: hq-criteria.md §7 (off-axis attitude ratio within 4 s)
+    source: HQ-secondary (off-axis attitude ratio within 4 s)
     status: provisional
     status_note: >-
-      Ratio and 4 s window from a single secondary source (hq-criteria.md §7), for aggressive and
+      Ratio and 4 s window from a single secondary source (HQ-secondary), for aggressive and
       tracking MTEs. The reference does not describe the input: the step and its 25 % size are
       test-design choices.
 
@@ -305,14 +306,14 @@ ftms:
     criteria: []
     source: >-
       ADS-33E-PRF interaxis coupling, yaw due to collective; adapted for an eVTOL whose yaw comes
-      from differential rotor torque (seed-vehicle.md). No numbers in the project references.
+      from differential rotor torque (PoliMi-eVTOL). No public numbers.
     status: illustrative
     status_note: >-
-      hq-criteria.md §7 covers pitch-roll coupling only; no criterion for yaw due to collective is
+      HQ-secondary covers pitch-roll coupling only; no criterion for yaw due to collective is
       encoded in ads33e.yaml, so the yaw response is recorded without a Level. The step and its
       25 % size are test-design choices.
 
-  # Mid-term response: doublets exciting the attitude modes for their damping (hq-criteria.md §5).
+  # Mid-term response: doublets exciting the attitude modes for their damping (HQ-secondary).
   - id: ftm.pitch.doublet.hover
     title: Pitch doublet for the mid-term modes, hover
     axis: pitch
@@ -322,8 +323,8 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.mid_term.pitch.hover]
     source: >-
-      hq-criteria.md §5 (mid-term damping); doublet input after the dynamic-stability tests of
-      cs-fstd-h-tolerances.yaml (2.c.3.b, cruise), adapted to hover
+      HQ-secondary (mid-term damping); doublet input after the dynamic-stability tests of
+      FAA-Part-60-C2A (2.c.3.b, cruise), adapted to hover
     status: illustrative
     status_note: >-
       The references give the damping criterion, not a hover test input; the doublet is adapted
@@ -339,8 +340,8 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.mid_term.roll.hover]
     source: >-
-      hq-criteria.md §5 (mid-term damping); doublet input after the dynamic-stability tests of
-      cs-fstd-h-tolerances.yaml (2.c.3.b, cruise), adapted to hover
+      HQ-secondary (mid-term damping); doublet input after the dynamic-stability tests of
+      FAA-Part-60-C2A (2.c.3.b, cruise), adapted to hover
     status: illustrative
     status_note: >-
       The references give the damping criterion, not a hover test input; the doublet is adapted
@@ -356,8 +357,8 @@ ftms:
     mte_class: [tracking, all_other]
     criteria: [ads33e.mid_term.yaw.hover]
     source: >-
-      hq-criteria.md §5 (mid-term damping); doublet input after the dynamic-stability tests of
-      cs-fstd-h-tolerances.yaml (2.c.3.b, cruise), adapted to hover
+      HQ-secondary (mid-term damping); doublet input after the dynamic-stability tests of
+      FAA-Part-60-C2A (2.c.3.b, cruise), adapted to hover
     status: illustrative
     status_note: >-
       The references give the damping criterion, not a hover test input; the doublet is adapted

@@ -1,8 +1,8 @@
 # EASA MOC VTOL.2135, Modified Handling Qualities Rating Method (MHQRM): minimum acceptable
 # handling-qualities ratings per phase of flight. Read by hqcert.mhqrm.matrix.load_mhqrm().
 #
-# Every value below comes from the project reference mhqrm.yaml (shared reference, "MHQRM minimum
-# acceptable rating matrices"); nothing is added. Status words, as in hq-criteria.md:
+# Every value below comes from public secondary sources quoting MOC VTOL.2135
+# (MOC-VTOL.2135-secondary); nothing is added. Status words, as in HQ-secondary:
 #   sourced      read in a public document or in two independent secondary sources;
 #   provisional  a single secondary source or a reproduction not checked against the document
 #                itself: results that use it are marked;
@@ -46,13 +46,18 @@ documents:
   ED295: >-
     EUROCAE VTOL working group (ED-295):
     https://www.unmannedairspace.info/emerging-regulations/eurocae-call-for-document-project-editors-for-vertical-take-off-and-landing-working-group/
-  founding_paper: the founding paper of the project, its Figure 1 (after MOC VTOL.2135)
-  mhqrm.yaml: >-
-    hqcert reference facts "MHQRM minimum acceptable rating matrices" (shared reference
-    mhqrm.yaml).
+  PoliMi-eVTOL: >-
+    Aerodynamic Model Development and Fidelity Assessment for eVTOL Predicted Handling Qualities,
+    Politecnico di Milano (the reference small lift+cruise eVTOL). Its Figure 1 reproduces the
+    MOC VTOL.2135 cruise example.
+  MOC-VTOL.2135-secondary: >-
+    Public secondary sources quoting EASA MOC VTOL.2135 (MHQRM matrices, dimensions and their
+    definitions).
 source: >-
-  mhqrm.yaml; section titles confirmed in EAR_TOC; cell values are the cruise example as printed
-  in the founding paper (its Figure 1)
+  Public secondary sources quoting MOC VTOL.2135; section titles confirmed in the EASA Easy Access
+  Rules for small-category VCA; cell values are the cruise example as printed in Figure 1 of
+  "Aerodynamic Model Development and Fidelity Assessment for eVTOL Predicted Handling Qualities"
+  (Politecnico di Milano)
 compliance_rule: >-
   A cell is met when the (worst / agreed-statistic) assigned HQR <= hqr_max of the required level.
   n/a = combination not assessed.
@@ -65,7 +70,7 @@ ratings:
     cooper_harper_level: 1
     meaning: desired performance with routine pilot effort/attention (HQRM heritage)
     status: sourced
-    status_note: hq-criteria.md §1 (sourced); mhqrm.yaml gives confidence medium
+    status_note: HQ-secondary (sourced); MOC-VTOL.2135-secondary gives confidence medium
   ADQ:
     name: Adequate
     hqr_min: 4
@@ -73,7 +78,7 @@ ratings:
     cooper_harper_level: 2
     meaning: adequate for continued safe flight and landing; increased workload/compensation
     status: sourced
-    status_note: hq-criteria.md §1 (sourced); mhqrm.yaml gives confidence medium
+    status_note: HQ-secondary (sourced); MOC-VTOL.2135-secondary gives confidence medium
   CON:
     name: Controllable
     hqr_min: 7
@@ -83,14 +88,14 @@ ratings:
       not adequate for continued safe flight and landing, but controllable to return to a safe
       condition/envelope or reconfigure
     status: sourced
-    status_note: hq-criteria.md §1 (sourced); mhqrm.yaml gives confidence medium
+    status_note: HQ-secondary (sourced); MOC-VTOL.2135-secondary gives confidence medium
   unacceptable:
     name: Unacceptable
     hqr_min: 9
     hqr_max: 10
     meaning: never meets a requirement
     status: sourced
-    status_note: hq-criteria.md §1 (beyond Level 3)
+    status_note: HQ-secondary (beyond Level 3)
 
 dimensions:
   flight_envelope:
@@ -104,7 +109,7 @@ dimensions:
       SC-VTOL VTOL.2000(b)(5)-(7) via EAR_SC_definitions; VTOL.2110 requires each envelope per
       flight configuration for the most adverse conditions
     status: sourced
-    status_note: mhqrm.yaml gives confidence high
+    status_note: MOC-VTOL.2135-secondary gives confidence high
   atmospheric_disturbance:
     levels: [light, moderate, severe]
     order: most favourable first
@@ -124,7 +129,7 @@ dimensions:
       sigma_w: ~0.1*W20
       status: illustrative
       status_note: >-
-        unverified applicant assumption (mhqrm.yaml: confidence low); MOC VTOL.2135 defines no
+        unverified applicant assumption (MOC-VTOL.2135-secondary: confidence low); MOC VTOL.2135 defines no
         gust values for the disturbance levels. Not a regulatory value.
     not_to_confuse_with: >-
       MOC VTOL.2215(f) structural discrete gusts 9.14 / 15.24 / 20.12 m/s (Category Enhanced) -
@@ -133,7 +138,7 @@ dimensions:
     levels: [nominal, probable_remote, extremely_remote]
     order: most favourable first
     not_rated: extremely_improbable
-    source: the rows of the cruise table (founding_paper Figure 1, after MOC VTOL.2135)
+    source: the rows of the cruise table (PoliMi-eVTOL Figure 1, after MOC VTOL.2135)
     status: provisional
     status_note: row names as printed in the reproduction of the cruise table
     probability_bands_per_fh_unverified:
@@ -142,7 +147,7 @@ dimensions:
       extremely_remote: 1e-7..1e-9
       extremely_improbable: <1e-9
       status: provisional
-      status_note: generic 1309 practice, not re-read for SC-VTOL (mhqrm.yaml confidence low)
+      status_note: generic 1309 practice, not re-read for SC-VTOL (MOC-VTOL.2135-secondary confidence low)
 
 notes:
   NOTE1:
@@ -177,14 +182,14 @@ phases:
   cruise:
     label: 'Phase of flight: CRUISE (Example)'
     provenance: >-
-      founding paper Figure 1 (after MOC VTOL.2135); section title confirmed in the EASA Easy
+      PoliMi-eVTOL Figure 1 (after MOC VTOL.2135); section title confirmed in the EASA Easy
       Access Rules table of contents
     layout: >-
       columns are atmospheric disturbance (light, moderate, severe), each split into flight
       envelope (NFE, OFE, LFE); rows are failure conditions
     status: provisional
     status_note: >-
-      A reproduction (founding paper Figure 1) of the example table of MOC VTOL.2135, not re-read
+      A reproduction (PoliMi-eVTOL Figure 1) of the example table of MOC VTOL.2135, not re-read
       in the MOC itself; the MOC labels it an example. Results that use it are marked.
     cells:  # cells[failure_condition][atmospheric_disturbance][flight_envelope]
       nominal:

@@ -1,6 +1,6 @@
 # MIL-F-8785C modal flying-qualities criteria for the cruise phase of a lift+cruise aircraft.
 #
-# Every number below comes from the project reference hq-criteria.md §8, which marks the whole
+# Every number below comes from secondary literature on ADS-33E-PRF and MIL-F-8785C (HQ-secondary), which marks the whole
 # table provisional (a single secondary source, not checked against MIL-F-8785C itself): results
 # that use it are marked "provisional boundary: single secondary source, verify against the
 # standard". The table is for Class I aircraft (small, light) in the flight phase categories
@@ -30,19 +30,19 @@ documents:
   MIL-F-8785C: >-
     Military Specification, Flying Qualities of Piloted Airplanes, MIL-F-8785C (fixed-wing flying
     qualities, used for the cruise phase of lift+cruise aircraft; see also MIL-STD-1797A).
-  hq-criteria.md: >-
-    hqcert reference facts "Predicted-HQ criteria: definitions and numbers" (shared reference
-    hq-criteria.md), each number marked sourced / provisional / illustrative.
+  HQ-secondary: >-
+    Secondary handling-qualities literature summarising ADS-33E-PRF and MIL-F-8785C (textbooks
+    and papers), each number marked sourced / provisional / illustrative.
 
 criteria:
   # Longitudinal modes: phugoid and short period (zeta_sp as a range for Levels 1 and 2).
   - id: mil-f-8785c.phugoid
     title: Phugoid damping, cruise, Class I, Categories A, B and C
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Level 1 zeta_p >= 0.04,
+      Single secondary source (HQ-secondary, provisional). Level 1 zeta_p >= 0.04,
       Level 2 zeta_p >= 0, Level 3 T2 >= 55 s. A phugoid that does not grow has an infinite
       time to double and meets the Level 3 limit.
     axis: pitch
@@ -62,10 +62,10 @@ criteria:
   - id: mil-f-8785c.short_period.cat_a_c
     title: Short-period damping, cruise, Class I, Categories A and C
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Level 1 zeta_sp 0.35 to 1.30,
+      Single secondary source (HQ-secondary, provisional). Level 1 zeta_sp 0.35 to 1.30,
       Level 2 0.25 to 2.00, Level 3 >= 0.15. The short period is read from its complex pair;
       an overdamped short period (two real modes) is not paired into one zeta_sp above 1.
     axis: pitch
@@ -85,10 +85,10 @@ criteria:
   - id: mil-f-8785c.short_period.cat_b
     title: Short-period damping, cruise, Class I, Category B
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Level 1 zeta_sp 0.30 to 2.00,
+      Single secondary source (HQ-secondary, provisional). Level 1 zeta_sp 0.30 to 2.00,
       Level 2 0.20 to 2.00, Level 3 >= 0.15. The short period is read from its complex pair;
       an overdamped short period (two real modes) is not paired into one zeta_sp above 1.
     axis: pitch
@@ -109,10 +109,10 @@ criteria:
   - id: mil-f-8785c.roll_mode.cat_a_c
     title: Roll-mode time constant, cruise, Class I, Categories A and C
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Maximum tau_R: Level 1 1.0 s,
+      Single secondary source (HQ-secondary, provisional). Maximum tau_R: Level 1 1.0 s,
       Level 2 1.4 s, Level 3 10 s. tau_R = -1/lambda of the roll subsidence; infinite when the
       mode does not decay.
     axis: roll
@@ -132,10 +132,10 @@ criteria:
   - id: mil-f-8785c.roll_mode.cat_b
     title: Roll-mode time constant, cruise, Class I, Category B
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Maximum tau_R: Level 1 1.4 s,
+      Single secondary source (HQ-secondary, provisional). Maximum tau_R: Level 1 1.4 s,
       Level 2 3.0 s, Level 3 10 s. tau_R = -1/lambda of the roll subsidence; infinite when the
       mode does not decay.
     axis: roll
@@ -155,10 +155,10 @@ criteria:
   - id: mil-f-8785c.spiral.cat_a_c
     title: Spiral stability (minimum time to double), cruise, Class I, Categories A and C
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Minimum time to double:
+      Single secondary source (HQ-secondary, provisional). Minimum time to double:
       Level 1 12 s, Level 2 8 s, Level 3 4 s. A stable or neutral spiral never doubles
       (infinite time to double): it is Level 1 with no finite design margin.
     axis: roll
@@ -178,10 +178,10 @@ criteria:
   - id: mil-f-8785c.spiral.cat_b
     title: Spiral stability (minimum time to double), cruise, Class I, Category B
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Minimum time to double:
+      Single secondary source (HQ-secondary, provisional). Minimum time to double:
       Level 1 20 s, Level 2 8 s, Level 3 4 s. A stable or neutral spiral never doubles
       (infinite time to double): it is Level 1 with no finite design margin.
     axis: roll
@@ -201,10 +201,10 @@ criteria:
   - id: mil-f-8785c.dutch_roll.cat_a
     title: Dutch-roll frequency and damping, cruise, Class I, Category A
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Minimum zeta_d / zeta_d omega_d
+      Single secondary source (HQ-secondary, provisional). Minimum zeta_d / zeta_d omega_d
       [rad/s] / omega_d [rad/s]: Level 1 0.19 / 0.35 / 1.0, Level 2 0.02 / 0.05 / 0.4, Level 3
       0 / no limit / 0.4; a Level needs all of its limits. The reference's omega_d is read as
       the Dutch-roll undamped natural frequency (omega_n_rad_s); verify against the standard.
@@ -230,10 +230,10 @@ criteria:
   - id: mil-f-8785c.dutch_roll.cat_b
     title: Dutch-roll frequency and damping, cruise, Class I, Category B
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Minimum zeta_d / zeta_d omega_d
+      Single secondary source (HQ-secondary, provisional). Minimum zeta_d / zeta_d omega_d
       [rad/s] / omega_d [rad/s]: Level 1 0.08 / 0.15 / 0.4, Level 2 0.02 / 0.05 / 0.4, Level 3
       0 / no limit / 0.4; a Level needs all of its limits. The reference's omega_d is read as
       the Dutch-roll undamped natural frequency (omega_n_rad_s); verify against the standard.
@@ -259,10 +259,10 @@ criteria:
   - id: mil-f-8785c.dutch_roll.cat_c
     title: Dutch-roll frequency and damping, cruise, Class I, Category C
     document: MIL-F-8785C
-    source: hq-criteria.md §8
+    source: HQ-secondary
     status: provisional
     status_note: >-
-      Single secondary source (hq-criteria.md §8, provisional). Minimum zeta_d / zeta_d omega_d
+      Single secondary source (HQ-secondary, provisional). Minimum zeta_d / zeta_d omega_d
       [rad/s] / omega_d [rad/s]: Level 1 0.08 / 0.15 / 1.0, Level 2 0.02 / 0.05 / 0.4, Level 3
       0 / no limit / 0.4; a Level needs all of its limits. The reference's omega_d is read as
       the Dutch-roll undamped natural frequency (omega_n_rad_s); verify against the standard.

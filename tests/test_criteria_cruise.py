@@ -122,11 +122,11 @@ def library():
 def test_file_holds_the_section_8_table(library):
     assert set(library.ids) == set(SECTION_8)
     assert library.document == "MIL-F-8785C"
-    assert set(library.documents) == {"MIL-F-8785C", "hq-criteria.md"}
+    assert set(library.documents) == {"MIL-F-8785C", "HQ-secondary"}
     for criterion_id, (categories, boundaries) in SECTION_8.items():
         criterion = library.get(criterion_id)
         assert criterion.document == "MIL-F-8785C"
-        assert criterion.source == "hq-criteria.md §8"
+        assert criterion.source == "HQ-secondary"
         assert criterion.status == "provisional"
         assert "provisional" in criterion.status_note
         assert (criterion.flight_phase, criterion.mte, criterion.kind) == (
@@ -434,7 +434,7 @@ def test_default_is_the_whole_requirements_set_with_unique_ids():
     assert merged.ids == ads.ids + mil.ids + applicant.ids
     assert len(set(merged.ids)) == len(merged.ids)
     assert set(merged.documents) == {
-        *("ADS-33E-PRF", "MIL-F-8785C", "hq-criteria.md", "applicant", "disturbances.yaml")
+        *("ADS-33E-PRF", "MIL-F-8785C", "HQ-secondary", "applicant", "disturbances.yaml")
     }
     assert {c.status for c in applicant.criteria} == {"illustrative"}
     assert merged.document == "ADS-33E-PRF"

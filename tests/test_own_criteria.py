@@ -103,6 +103,7 @@ def test_ids_still_repeat_only_in_override_files(tmp_path):
         load_criteria([own, own])
 
 
+@pytest.mark.slow
 def test_strict_plan_with_own_stricter_boundary_turns_level_2_and_exits_1(tmp_path, capsys):
     own = _write(tmp_path / "own-criteria.yaml", _own_criteria(7.0))
     out = tmp_path / "report"
@@ -121,6 +122,7 @@ def test_strict_plan_with_own_stricter_boundary_turns_level_2_and_exits_1(tmp_pa
     assert "own-criteria.yaml" in html and digest in html
 
 
+@pytest.mark.slow
 def test_command_line_criteria_come_after_the_plans(tmp_path):
     _write(tmp_path / "own-criteria.yaml", _own_criteria(7.0))
     looser = _write(tmp_path / "looser.yaml", _own_criteria(3.0))

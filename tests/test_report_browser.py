@@ -148,6 +148,7 @@ def test_report_loads_without_errors_and_shows_the_figures(report_html, tmp_path
     assert "&lt;script&gt;alert" in run.stdout
 
 
+@pytest.mark.browser
 def test_no_table_is_wider_than_its_container_at_1280_px(report_html, tmp_path):
     browser = _chromium()
     probe, _ = _probe(browser, tmp_path, report_html)
@@ -155,6 +156,7 @@ def test_no_table_is_wider_than_its_container_at_1280_px(report_html, tmp_path):
     assert probe["clipped_cells"] == []
 
 
+@pytest.mark.browser
 def test_the_probe_sees_a_wide_table(tmp_path):
     browser = _chromium()
     cells = "".join(f"<td>column-{i}-{'x' * 30}</td>" for i in range(12))

@@ -92,6 +92,7 @@ def checks_table_rows(pdf_text: str, check_ids: list[str]) -> dict[str, str]:
     return {i: text[p:e] for i, p, e in zip(check_ids, positions, ends, strict=True)}
 
 
+@pytest.mark.pdf
 def test_every_check_of_the_pdf_has_its_id_result_and_status(reader):
     text = "\n".join(page.extract_text() for page in reader.pages)
     checks = hand_built_results().to_dict()["checks"]

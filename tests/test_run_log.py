@@ -55,6 +55,7 @@ def test_the_progress_bar_counts_every_batch():
     assert (bar.total, bar.initial, bar.updates, bar.closed) == (10, 0, 10, True)
 
 
+@pytest.mark.slow
 def test_assess_says_each_stage_and_each_result_before_the_report(tmp_path, capsys):
     assert main(["assess", FAST_PLAN, "-o", str(tmp_path / "loud")]) == 0
     err = capsys.readouterr().err.splitlines()

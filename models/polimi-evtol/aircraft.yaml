@@ -1,4 +1,4 @@
-# Reference small lift+cruise eVTOL (founding paper, Table 1). Every value's origin is listed in
+# Reference small lift+cruise eVTOL (PoliMi-eVTOL, Table 1). Every value's origin is listed in
 # README.md beside this file: "paper" values are the paper's, the rest are engineering estimates.
 schema_version: 1
 name: polimi-evtol

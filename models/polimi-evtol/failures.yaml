@@ -4,7 +4,7 @@
 # a failure-condition row of the MHQRM matrix (probable and remote: probable_remote; extremely
 # remote: extremely_remote). The probability classes are ILLUSTRATIVE applicant assumptions for a
 # small simplex-architecture vehicle, not the result of a safety assessment: replace them with the
-# classes of your functional hazard assessment. Probability bands (shared reference mhqrm.yaml,
+# classes of your functional hazard assessment. Probability bands (reference MOC-VTOL.2135-secondary,
 # low confidence): probable > 1e-5 /FH, remote 1e-5..1e-7, extremely remote 1e-7..1e-9.
 #
 # Rotor names as in aircraft.yaml: rows 1 (front) to 4 (rear), L/R = left/right.

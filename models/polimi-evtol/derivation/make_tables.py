@@ -202,7 +202,7 @@ def mixer_table() -> None:
 
     Thrust, roll and yaw: minimum-norm (pseudo-inverse) allocation. Pitch: differential thrust
     inside each fore/aft pair (rows 1/2 and 3/4: +k on rows 1 and 3, -k on rows 2 and 4), the
-    allocation of the founding study's re-trim (+-0.93 N per propeller for 1 N m). It leaves the
+    allocation of the PoliMi-eVTOL study's re-trim (+-0.93 N per propeller for 1 N m). It leaves the
     front and rear pairs' total thrust unchanged.
     """
     table = np.loadtxt(TABLES / "lift_propeller.csv", delimiter=",", skiprows=2)
