@@ -39,6 +39,11 @@ def unit_of(quantity: str) -> str:
     return split_unit(quantity)[1]
 
 
+def negligible(value: float, unit: str = "-") -> bool:
+    """Whether ``value`` is below the magnitude that prints as 0 for ``unit``."""
+    return abs(value) < _ZERO_BELOW.get(unit, _ZERO_BELOW_DEFAULT)
+
+
 def format_number(value, unit: str = "-", *, digits: int | None = None) -> str:
     """A number rounded for reading.
 
@@ -70,7 +75,7 @@ def format_number(value, unit: str = "-", *, digits: int | None = None) -> str:
         return "—"
     if math.isinf(value):
         return "∞" if value > 0 else "−∞"
-    if abs(value) < _ZERO_BELOW.get(unit, _ZERO_BELOW_DEFAULT):
+    if negligible(value, unit):
         return "0"
     n = digits or _DIGITS.get(unit, 3)
     magnitude = math.floor(math.log10(abs(value)))

@@ -31,6 +31,7 @@ from hqcert.fidelity.reference_data import (
     reference_origin,
 )
 from hqcert.fidelity.tolerances import FstdTest
+from hqcert.formatting import format_number
 from hqcert.ftm.signals import step
 from hqcert.model.load import Aircraft
 
@@ -148,8 +149,9 @@ class FidelityResult:
         origin = "" if self.origin is None else f" [{self.origin} reference]"
         return (
             f"{verdict}{gate} fidelity {self.id} ({self.test_id} {self.test_name}, "
-            f"{self.model_configuration}): worst {w.signal} {w.worst_excursion:+.3g} {w.unit}"
-            f" against ±{w.band:.3g} ({100 * w.worst_ratio:.0f} % of the band){origin}"
+            f"{self.model_configuration}): worst {w.signal} {format_number(w.worst_excursion)} "
+            f"{w.unit} against ±{format_number(w.band)} ({100 * w.worst_ratio:.0f} % of the "
+            f"band){origin}"
         )
 
     def to_dict(self) -> dict:

@@ -10,6 +10,7 @@ half-written file (see :func:`write_outputs`).
 from __future__ import annotations
 
 import json
+import math
 import os
 import re
 import tempfile
@@ -21,7 +22,7 @@ from markupsafe import Markup
 
 from hqcert.assess.kinds import KINDS
 from hqcert.assess.results import AssessmentResults, CheckResult
-from hqcert.formatting import format_number, format_quantity, unit_of
+from hqcert.formatting import format_number, format_quantity, negligible, unit_of
 from hqcert.report.corridor_figures import corridor_svg
 from hqcert.report.figures import (
     bode_svg,
@@ -50,6 +51,8 @@ def _fmt(value, pattern: str | None = None) -> str:
     em dash."""
     if pattern is None or value is None or isinstance(value, str):
         return format_number(value)
+    if math.isfinite(value) and negligible(value):
+        value = 0.0  # "+0", not "+1.7e-38"
     return pattern % value
 
 
