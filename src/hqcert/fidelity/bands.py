@@ -11,8 +11,8 @@ from hqcert.errors import InputError
 from hqcert.fidelity.results import ToleranceResult
 from hqcert.fidelity.tolerances import ENGINEERING_REFERENCE_FRACTION, Check
 
-# Relative slack on window ends and time-base comparisons.
-_TIME_RTOL = 1e-9
+#: Relative slack on window ends and time-base comparisons.
+TIME_RTOL = 1e-9
 
 
 def band(
@@ -141,10 +141,10 @@ def compare_time_history(
     ToleranceResult
         Fails when ``|model − reference| > band`` at any compared sample.
     """
-    t = _times(t_s)
-    model_values, reference_values = _pair(model, reference, len(t))
+    t = time_base(t_s)
+    model_values, reference_values = paired(model, reference, len(t))
     bands = _bands(band, model_values.shape)
-    keep = _window(t, window_s)
+    keep = window_mask(t, window_s)
     result = _compare(model_values[keep], reference_values[keep], bands[keep])
     index, channel = result["index"], result["channel"]
     compared = t[keep]
@@ -179,7 +179,7 @@ def compare_snapshot(
         Fails when ``|model − reference| > band`` at any snapshot; no times.
     """
     model_values = np.atleast_1d(np.asarray(model_value, dtype=float))
-    model_values, reference_values = _pair(model_values, reference_value, len(model_values))
+    model_values, reference_values = paired(model_values, reference_value, len(model_values))
     result = _compare(model_values, reference_values, _bands(band, model_values.shape))
     return ToleranceResult(
         passed=result["passed"],
@@ -194,7 +194,7 @@ def compare_snapshot(
     )
 
 
-def _times(t_s: ArrayLike) -> np.ndarray:
+def time_base(t_s: ArrayLike) -> np.ndarray:
     """A finite, strictly increasing 1-D time base [s]."""
     t = np.asarray(t_s, dtype=float)
     if t.ndim != 1 or t.size == 0:
@@ -206,7 +206,7 @@ def _times(t_s: ArrayLike) -> np.ndarray:
     return t
 
 
-def _pair(model: ArrayLike, reference: ArrayLike, n: int) -> tuple[np.ndarray, np.ndarray]:
+def paired(model: ArrayLike, reference: ArrayLike, n: int) -> tuple[np.ndarray, np.ndarray]:
     """Model and reference as finite arrays of equal shape with ``n`` rows."""
     model_values = np.atleast_1d(np.asarray(model, dtype=float))
     reference_values = np.atleast_1d(np.asarray(reference, dtype=float))
@@ -235,14 +235,14 @@ def _bands(band: ArrayLike, shape: tuple[int, ...]) -> np.ndarray:
         raise InputError(f"a band of shape {values.shape} does not fit data {shape}") from None
 
 
-def _window(t: np.ndarray, window_s: float | None) -> np.ndarray:
+def window_mask(t: np.ndarray, window_s: float | None) -> np.ndarray:
     """Mask of the samples in the first ``window_s`` seconds (all when None)."""
     if window_s is None:
         return np.ones(t.shape, dtype=bool)
     if not window_s > 0.0:
         raise InputError(f"window_s must be positive, got {window_s}")
     elapsed = t - t[0]
-    return elapsed <= window_s * (1.0 + _TIME_RTOL)
+    return elapsed <= window_s * (1.0 + TIME_RTOL)
 
 
 def _compare(model: np.ndarray, reference: np.ndarray, bands: np.ndarray) -> dict[str, Any]:

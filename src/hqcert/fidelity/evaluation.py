@@ -11,7 +11,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from hqcert.errors import InputError
-from hqcert.fidelity.bands import _times, _window, band, compare_snapshot, compare_time_history
+from hqcert.fidelity.bands import (
+    band,
+    compare_snapshot,
+    compare_time_history,
+    time_base,
+    window_mask,
+)
 from hqcert.fidelity.results import CheckResult, DelayResult, TestResult
 from hqcert.fidelity.tolerances import (
     TRANSPORT_DELAY_TEST,
@@ -20,7 +26,7 @@ from hqcert.fidelity.tolerances import (
     EvaluationContext,
     FstdTest,
     Signal,
-    _bundled,
+    bundled_tolerances,
 )
 
 _RESPONSE_WORDS = {"oscillatory": "oscillatory", "non_oscillatory": "non-oscillatory"}
@@ -50,11 +56,11 @@ def evaluate_test(
         assessed, with the reason.
     """
     context = context or EvaluationContext()
-    results = [_evaluate_check(check, signals, context) for check in test.checks]
-    return _verdict(test, results, context)
+    results = [evaluate_check(check, signals, context) for check in test.checks]
+    return verdict_of_test(test, results, context)
 
 
-def _evaluate_check(
+def evaluate_check(
     check: Check, signals: Mapping[str, Signal], context: EvaluationContext
 ) -> CheckResult:
     """One check against its data."""
@@ -81,7 +87,7 @@ def _evaluate_check(
     if reference is None:
         raise InputError(f"{name}: reference data missing")
     if t_s is not None:
-        t_s = _times(t_s)
+        t_s = time_base(t_s)
     try:
         tolerance = band(
             check,
@@ -140,7 +146,7 @@ def _basis_inputs(
         if change is None and t_s is None:
             change = reference_values
         elif change is None:
-            keep = _window(np.asarray(t_s, dtype=float), check.window_s)
+            keep = window_mask(np.asarray(t_s, dtype=float), check.window_s)
             change = np.ptp(reference_values[keep], axis=0)
         inputs["reference_change"] = change
     elif check.rel_basis is not None:
@@ -165,7 +171,7 @@ def _reference_of(quantity: str, signals: Mapping[str, Signal], context: Evaluat
     return _scalar(_unpack(signals[name], name)[2], name)
 
 
-def _verdict(
+def verdict_of_test(
     test: FstdTest,
     results: list[CheckResult],
     context: EvaluationContext,
@@ -230,7 +236,7 @@ def transport_delay(delay_s: float, level: str, *, check: Check | None = None) -
     InputError
         For a negative or non-finite delay, or a level without a limit.
     """
-    check = check or _bundled().get(TRANSPORT_DELAY_TEST).checks[0]
+    check = check or bundled_tolerances().get(TRANSPORT_DELAY_TEST).checks[0]
     if check.max is None:
         raise ValueError(f"{check.quantity}: the check has no per-level maximum")
     if not (math.isfinite(delay_s) and delay_s >= 0.0):

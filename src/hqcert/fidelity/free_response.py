@@ -10,9 +10,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from hqcert.errors import InputError
-from hqcert.fidelity.bands import _pair, _times
-from hqcert.fidelity.results import _Result
-from hqcert.fidelity.tolerances import ControlDynamicsMethod, _bundled
+from hqcert.fidelity.bands import paired, time_base
+from hqcert.fidelity.results import JsonResult
+from hqcert.fidelity.tolerances import ControlDynamicsMethod, bundled_tolerances
 
 # Final fraction of a free-response record whose mean is its steady state.
 _STEADY_STATE_FRACTION = 0.1
@@ -21,7 +21,7 @@ _CHANGE_FRACTION = 0.9
 
 
 @dataclass(frozen=True)
-class ResponseFeatures(_Result):
+class ResponseFeatures(JsonResult):
     """The features of a free response (a control released from a displacement).
 
     Parameters
@@ -74,8 +74,8 @@ def zero_crossings(t_s: ArrayLike, values: ArrayLike, *, hysteresis: float = 0.0
     numpy.ndarray
         Crossing times [s], increasing.
     """
-    t = _times(t_s)
-    y = _pair(values, values, len(t))[0]
+    t = time_base(t_s)
+    y = paired(values, values, len(t))[0]
     if y.ndim != 1:
         raise InputError(f"expected a 1-D signal, got shape {y.shape}")
     outside = np.flatnonzero(np.abs(y) > hysteresis)
@@ -117,9 +117,9 @@ def response_features(
     ResponseFeatures
         The features, times from the release.
     """
-    method = method or _bundled().control_dynamics
-    t = _times(t_s)
-    x = _pair(values, values, len(t))[0]
+    method = method or bundled_tolerances().control_dynamics
+    t = time_base(t_s)
+    x = paired(values, values, len(t))[0]
     if steady_state is None:
         tail = max(1, round(_STEADY_STATE_FRACTION * len(x)))
         steady_state = float(np.mean(x[-tail:]))
@@ -164,7 +164,7 @@ def _time_to_90_percent(t: np.ndarray, y: np.ndarray, displacement: float) -> fl
 
 
 @dataclass(frozen=True)
-class FeatureComparison(_Result):
+class FeatureComparison(JsonResult):
     """One compared feature of a free response.
 
     Parameters
@@ -196,7 +196,7 @@ class FeatureComparison(_Result):
 
 
 @dataclass(frozen=True)
-class FreeResponseResult(_Result):
+class FreeResponseResult(JsonResult):
     """The control-dynamics comparison of a model free response with the reference.
 
     Parameters
@@ -250,7 +250,7 @@ def free_response(
         Overdamped reference: the time to 90 % within its tolerance, and no significant model
         overshoot.
     """
-    method = method or _bundled().control_dynamics
+    method = method or bundled_tolerances().control_dynamics
     ref = response_features(
         t_s, reference, initial_displacement=initial_displacement, method=method
     )

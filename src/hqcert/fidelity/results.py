@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from hqcert.fidelity.tolerances import _CAVEATS, CheckStatus, Verdict
+from hqcert.fidelity.tolerances import CAVEATS, CheckStatus, Verdict
 
 
 def _json(value: Any) -> Any:
@@ -26,7 +26,7 @@ def _json(value: Any) -> Any:
     return value
 
 
-class _Result:
+class JsonResult:
     """``to_dict()`` for the result dataclasses."""
 
     def to_dict(self) -> dict[str, Any]:
@@ -35,7 +35,7 @@ class _Result:
 
 
 @dataclass(frozen=True)
-class ToleranceResult(_Result):
+class ToleranceResult(JsonResult):
     """A comparison of model and reference data against a band.
 
     Parameters
@@ -73,7 +73,7 @@ class ToleranceResult(_Result):
 
 
 @dataclass(frozen=True)
-class DelayResult(_Result):
+class DelayResult(JsonResult):
     """A delay against its per-level limit.
 
     Parameters
@@ -96,7 +96,7 @@ class DelayResult(_Result):
 
 
 @dataclass(frozen=True)
-class CheckResult(_Result):
+class CheckResult(JsonResult):
     """One check of a test.
 
     Parameters
@@ -128,7 +128,7 @@ class CheckResult(_Result):
 
 
 @dataclass(frozen=True)
-class TestResult(_Result):
+class TestResult(JsonResult):
     """The verdict of one FSTD test.
 
     Parameters
@@ -169,7 +169,7 @@ class TestResult(_Result):
     @property
     def caveat(self) -> str | None:
         """Text that a report must show next to the result; ``None`` for sourced tests."""
-        return _CAVEATS.get(self.status)
+        return CAVEATS.get(self.status)
 
     def check(self, quantity: str) -> CheckResult:
         """The result of the check on ``quantity``."""

@@ -10,15 +10,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from hqcert.errors import InputError
-from hqcert.fidelity.bands import _TIME_RTOL, _times
-from hqcert.fidelity.evaluation import _evaluate_check, _verdict
+from hqcert.fidelity.bands import TIME_RTOL, time_base
+from hqcert.fidelity.evaluation import evaluate_check, verdict_of_test
 from hqcert.fidelity.results import CheckResult, TestResult
 from hqcert.fidelity.tolerances import (
     LONG_TERM_RESPONSE_TEST,
     EvaluationContext,
     FstdTest,
     Signal,
-    _bundled,
+    bundled_tolerances,
 )
 from hqcert.metrics.modes import Mode
 
@@ -69,7 +69,7 @@ def dynamic_stability(
         in character (periodic or not), and the time to half/double fails when one mode
         converges and the other diverges.
     """
-    test = test or _bundled().get(LONG_TERM_RESPONSE_TEST)
+    test = test or bundled_tolerances().get(LONG_TERM_RESPONSE_TEST)
     context = context or EvaluationContext()
     for name, mode in (("model", model_mode), ("reference", reference_mode)):
         if isinstance(mode, Mode) and mode.period_s is None:
@@ -88,7 +88,7 @@ def dynamic_stability(
             CheckResult(c.quantity, c.unit, "not_assessed", reason, None, c.alternative_group)
             for c in test.checks
         ]
-        result = _verdict(test, checks, context)
+        result = verdict_of_test(test, checks, context)
         return dataclasses.replace(result, verdict="failed", reason=reason)
     if oscillatory:
         return _oscillatory_stability(test, model_mode, reference_mode, context)
@@ -108,7 +108,7 @@ def _oscillatory_stability(
     reference_time = reference.t_half_s or reference.t_double_s
     if model_time is not None and reference_time is not None:
         signals["time_to_half_or_double_amplitude"] = (None, model_time, reference_time)
-    results = [_evaluate_check(check, signals, context) for check in test.checks]
+    results = [evaluate_check(check, signals, context) for check in test.checks]
     quantity = "time_to_half_or_double_amplitude"
     reason = None
     if model_time is None or reference_time is None:
@@ -125,7 +125,7 @@ def _oscillatory_stability(
             dataclasses.replace(r, status=status, reason=reason) if r.quantity == quantity else r
             for r in results
         ]
-    return _verdict(test, results, context)
+    return verdict_of_test(test, results, context)
 
 
 def _non_oscillatory_stability(
@@ -135,8 +135,8 @@ def _non_oscillatory_stability(
     context: EvaluationContext,
 ) -> TestResult:
     """Time histories of two non-periodic responses, on the reference time base."""
-    t_reference, t_model = _times(reference.t_s), _times(model.t_s)
-    slack = _TIME_RTOL * max(1.0, float(np.abs(t_reference).max()))
+    t_reference, t_model = time_base(reference.t_s), time_base(model.t_s)
+    slack = TIME_RTOL * max(1.0, float(np.abs(t_reference).max()))
     if t_model[0] > t_reference[0] + slack or t_model[-1] < t_reference[-1] - slack:
         raise InputError("the model record must cover the reference record")
     signals: dict[str, Signal] = {
@@ -150,5 +150,5 @@ def _non_oscillatory_stability(
         if check.quantity.startswith(prefix):
             aliases[check.quantity] = (check.quantity.removeprefix(prefix),)
     context = dataclasses.replace(context, response="non_oscillatory", aliases=aliases)
-    results = [_evaluate_check(check, signals, context) for check in test.checks]
-    return _verdict(test, results, context)
+    results = [evaluate_check(check, signals, context) for check in test.checks]
+    return verdict_of_test(test, results, context)

@@ -50,7 +50,8 @@ Verdict = Literal["passed", "failed", "not_assessed"]
 #: Data of one check: ``(t_s, model, reference)``; ``t_s`` None for snapshots and scalars.
 Signal = tuple[ArrayLike | None, ArrayLike, ArrayLike | None]
 
-_CAVEATS: dict[str, str] = {
+#: Text a report shows next to a result resting on a tolerance of this status.
+CAVEATS: dict[str, str] = {
     "provisional": "provisional tolerance: medium-confidence source, verify against CS-FSTD(H)",
 }
 
@@ -253,7 +254,7 @@ class FstdTest(_Frozen):
     @property
     def caveat(self) -> str | None:
         """Text that a report must show next to the result; ``None`` for sourced tests."""
-        return _CAVEATS.get(self.status)
+        return CAVEATS.get(self.status)
 
 
 class ControlDynamicsMethod(_Frozen):
@@ -531,6 +532,6 @@ def load_tolerances(
 
 
 @functools.cache
-def _bundled() -> ToleranceLibrary:
+def bundled_tolerances() -> ToleranceLibrary:
     """The bundled tolerance file, read once."""
     return load_tolerances()
