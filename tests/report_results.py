@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import re
 from dataclasses import dataclass, field
 
 import control
@@ -28,6 +27,7 @@ from hqcert.assess.results import (
     chart_data,
     limits_data,
 )
+from hqcert.atomic import safe_name
 from hqcert.criteria.library import evaluate, levels, load_criteria
 from hqcert.fidelity.cards import FidelityCheck, FidelityResult
 from hqcert.metrics.bandwidth import bandwidth
@@ -243,17 +243,12 @@ class HandBuiltStudy:
         seed = self.spec.seed
         files = {f"mc-samples-seed{seed}.csv": self.design.to_csv(lineterminator="\n")}
         for condition, frame in self.metrics.items():
-            name = f"mc-metrics-{slug(condition)}-seed{seed}.csv"
+            name = f"mc-metrics-{safe_name(condition)}-seed{seed}.csv"
             files[name] = frame.to_csv(lineterminator="\n")
         frame = pd.DataFrame({k: pd.Series(v, dtype="Int8") for k, v in self.levels.items()})
         frame.index.name = "sample"
         files[f"mc-levels-seed{seed}.csv"] = frame.to_csv(lineterminator="\n")
         return files
-
-
-def slug(name: str) -> str:
-    """As ``hqcert.assess.uncertainty.slug``: a file-name-safe form of a condition name."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", name).strip("-") or "condition"
 
 
 def mc_probability(sampled: np.ndarray, required_level: int, drivers, source: str) -> dict:

@@ -41,9 +41,7 @@ BAD_OPTIONS = [
     ("argv", "expected"), BAD_OPTIONS, ids=[" ".join(a) for a, _ in BAD_OPTIONS]
 )
 def test_option_outside_its_domain_is_one_line_exit_2(argv, expected, capsys):
-    with pytest.raises(SystemExit) as info:
-        main(argv)
-    assert info.value.code == 2
+    assert main(argv) == 2
     err = capsys.readouterr().err
     assert expected in err and err.count("\n") == 1 and "Traceback" not in err
 

@@ -115,7 +115,7 @@ def test_an_interrupted_run_resumes_from_its_saved_batches(tmp_path):
     store = tmp_path / "batches"
     full = montecarlo.run(montecarlo.evaluate_linear, study, design, batch_size=25, store=store)
     saved = sorted(store.glob("batch-*.parquet"))
-    assert len(saved) == 4
+    assert len(saved) == 4 and full.attrs["store"]["reused_batches"] == 0
     saved[2].unlink()  # as if the run had stopped before its third batch
     kept = {p.name: p.stat().st_mtime_ns for p in saved if p.exists()}
     resumed = montecarlo.run(montecarlo.evaluate_linear, study, design, batch_size=25, store=store)

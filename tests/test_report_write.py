@@ -6,6 +6,7 @@ import json
 
 import pytest
 
+from hqcert import atomic
 from hqcert.errors import AnalysisError
 from hqcert.mhqrm.evaluate import evaluate_matrix
 from hqcert.mhqrm.inputs import CellInput, CriterionOutcome
@@ -98,14 +99,14 @@ def test_failed_write_removes_staged_files(results, tmp_path, monkeypatch):
     out = tmp_path / "out"
     out.mkdir()
     calls = []
-    real_replace = write.os.replace
+    real_replace = atomic.os.replace
 
     def replace_then_fail(src, dst):
         calls.append(dst)
         raise OSError("disk full")
 
-    monkeypatch.setattr(write.os, "replace", replace_then_fail)
+    monkeypatch.setattr(atomic.os, "replace", replace_then_fail)
     with pytest.raises(OSError, match="disk full"):
         write._write_all_atomic(out, files)
-    monkeypatch.setattr(write.os, "replace", real_replace)
+    monkeypatch.setattr(atomic.os, "replace", real_replace)
     assert len(calls) == 1 and list(out.iterdir()) == []

@@ -10,6 +10,11 @@ that also refuses
   stand for millions of elements),
 - values that cannot be built (an integer of thousands of digits, an impossible date).
 
+File references inside input files (a plan's reference data, failure cases, uncertainty file)
+are resolved by :func:`confined_path`: relative to the file that names them, and refused when
+they leave the plan's and model's folders unless the user allows another folder
+(:func:`allowed_roots`, ``--allow-path DIR``).
+
 Errors are :class:`~hqcert.errors.InputError` naming the file and the line, and never show
 more of the file than the offending token (:func:`~hqcert.errors.token`). The mapping
 returned for a YAML file remembers the line of every field, so that a schema error can name
@@ -18,13 +23,16 @@ the line too (:func:`line_of`).
 
 from __future__ import annotations
 
+import contextlib
 import os
 import stat
+from contextvars import ContextVar
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from hqcert.atomic import note_input
 from hqcert.errors import InputError, clip, token
 
 MAX_INPUT_BYTES = 256 * 1024**2
@@ -78,6 +86,7 @@ def input_file(path: str | os.PathLike, what: str = "file", *, max_bytes: int = 
         )
     if not os.access(file, os.R_OK):
         raise InputError(f"cannot read {what} (permission denied)", file=file)
+    note_input(file)
     return file
 
 
@@ -105,6 +114,56 @@ def read_text(path: str | os.PathLike, what: str = "file", *, max_bytes: int = M
         raise InputError(
             f"not UTF-8 text (byte {exc.start} is {data[exc.start]:#04x})", file=file
         ) from None
+
+
+_ALLOWED_ROOTS: ContextVar[tuple[Path, ...]] = ContextVar("hqcert_allowed_roots", default=())
+
+
+@contextlib.contextmanager
+def allowed_roots(*folders: str | os.PathLike):
+    """Allow file references into ``folders`` (besides the plan's and model's) in the block."""
+    extra = tuple(Path(f).resolve() for f in folders)
+    reset = _ALLOWED_ROOTS.set(_ALLOWED_ROOTS.get() + extra)
+    try:
+        yield
+    finally:
+        _ALLOWED_ROOTS.reset(reset)
+
+
+def confined_path(
+    reference: str | os.PathLike, *, base: Path, roots, file: Path | None, field: str
+) -> Path:
+    """``reference`` resolved relative to the folder ``base``, refused outside ``roots``.
+
+    Parameters
+    ----------
+    reference : path-like
+        The path as written in the input file.
+    base : pathlib.Path
+        The folder of the file that names it.
+    roots : iterable of path-like
+        The folders it may point into (the plan's and the model's); the folders of
+        :func:`allowed_roots` are added.
+    file : pathlib.Path or None
+        The file that names it (for the message).
+    field : str
+        The field that names it.
+
+    Raises
+    ------
+    InputError
+        When the resolved path (symbolic links followed) is outside every allowed folder.
+    """
+    resolved = (Path(base) / reference).resolve()
+    allowed = [Path(r).resolve() for r in roots] + list(_ALLOWED_ROOTS.get())
+    if not any(resolved.is_relative_to(root) for root in allowed):
+        raise InputError(
+            f"path {token(str(reference), 80)} leaves the plan and model folders; allow its "
+            "folder explicitly with --allow-path DIR",
+            file=file,
+            field=field,
+        )
+    return resolved
 
 
 class YamlMapping(dict):

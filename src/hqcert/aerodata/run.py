@@ -36,10 +36,11 @@ from typing import Annotated, Literal
 
 import numpy as np
 import pydantic
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
 from hqcert.errors import InputError
 from hqcert.reading import read_yaml
+from hqcert.schema import FileSchema
 
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -47,11 +48,7 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 Vector3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
-
-
-class SteadyMotion(_Frozen):
+class SteadyMotion(FileSchema):
     """A steady run at fixed angles of attack and sideslip [deg]."""
 
     kind: Literal["steady"] = "steady"
@@ -59,7 +56,7 @@ class SteadyMotion(_Frozen):
     beta_deg: FiniteFloat = 0.0
 
 
-class PitchOscillation(_Frozen):
+class PitchOscillation(FileSchema):
     """Forced sinusoidal pitching ``α = α0 + α_A sin(2π f t + φ)`` about the moment reference
     point.
 
@@ -83,7 +80,7 @@ class PitchOscillation(_Frozen):
     beta_deg: FiniteFloat = 0.0
 
 
-class PlungeOscillation(_Frozen):
+class PlungeOscillation(FileSchema):
     """Forced sinusoidal plunge ``z = z_A sin(2π f t + φ)`` (z up) at a fixed pitch attitude.
 
     Parameters
@@ -109,7 +106,7 @@ class PlungeOscillation(_Frozen):
 Motion = Annotated[SteadyMotion | PitchOscillation | PlungeOscillation, Field(discriminator="kind")]
 
 
-class RunDescription(_Frozen):
+class RunDescription(FileSchema):
     """What a load file is: flow, reference geometry, imposed motion, what it measures.
 
     Parameters

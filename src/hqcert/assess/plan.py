@@ -6,23 +6,23 @@ import itertools
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, field_validator, model_validator
+from pydantic import Field, PrivateAttr, field_validator, model_validator
 
+from hqcert.atomic import unique_safe_names
 from hqcert.axes import AXES as AXIS_SIGNALS
 from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.criteria.similarity import SimilaritySpec
+from hqcert.errors import InputError
 from hqcert.mhqrm.confidence import ConfidenceRule
 from hqcert.model.files import read_yaml, validate
+from hqcert.reading import confined_path
+from hqcert.schema import FileSchema
 from hqcert.uncertainty.spec import UncertaintySpec, load_uncertainty
 
 AXES = ("pitch", "roll", "yaw")
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
-
-
-class FlightCondition(_Frozen):
+class FlightCondition(FileSchema):
     """A steady flight condition of the plan, trimmed and linearised for the checks.
 
     ``pitch_deg`` prescribes the trim pitch attitude in forward flight (default level when the
@@ -61,7 +61,7 @@ class FlightCondition(_Frozen):
         )
 
 
-class _Check(_Frozen):
+class _Check(FileSchema):
     """Fields every check has: what it is called, where it is flown, what it must reach."""
 
     id: str
@@ -162,7 +162,7 @@ class TransientCheck(_Check):
     metric: Literal["failure_transient"] = "failure_transient"
 
 
-class TransientSpec(_Frozen):
+class TransientSpec(FileSchema):
     """The sudden failure flown from the nominal trim at ``condition`` (hands off)."""
 
     condition: str
@@ -171,7 +171,7 @@ class TransientSpec(_Frozen):
     gate: bool = False
 
 
-class FailureCaseSpec(_Frozen):
+class FailureCaseSpec(FileSchema):
     """A failure case of the failures file: the checks re-run on the failed aircraft (their ids
     get ``@<case>``) and, optionally, its sudden-failure transient."""
 
@@ -181,14 +181,14 @@ class FailureCaseSpec(_Frozen):
     gate: bool = False
 
 
-class FailuresSection(_Frozen):
+class FailuresSection(FileSchema):
     """``file``: the failure cases (relative to the plan); ``cases``: the ones assessed."""
 
     file: str
     cases: list[FailureCaseSpec] = Field(min_length=1)
 
 
-class MhqrmSection(_Frozen):
+class MhqrmSection(FileSchema):
     """How the checks fill the MHQRM matrix of ``requirements/mhqrm-vtol2135.yaml``.
 
     ``tables`` maps each phase of flight of the plan's conditions to the requirement table used
@@ -208,7 +208,7 @@ class MhqrmSection(_Frozen):
     gate: bool = False
 
 
-class FidelityInput(_Frozen):
+class FidelityInput(FileSchema):
     """The nominal input of a time-history fidelity test (flown on the model)."""
 
     name: Literal["d_lon", "d_lat", "d_ped", "d_col"]
@@ -218,7 +218,7 @@ class FidelityInput(_Frozen):
     duration_s: Annotated[float, Field(gt=0.0, le=120.0)] = 5.0
 
 
-class FlightLogReference(_Frozen):
+class FlightLogReference(FileSchema):
     """Flight logs as the reference of a ``frequency_response`` or ``time_history`` entry.
 
     The entry's ``reference`` is the first log (``.csv``, ``.ulg``, ``.bin``). ``signals`` maps
@@ -242,7 +242,7 @@ class FlightLogReference(_Frozen):
     trim: Literal["mean", "none"] | Annotated[float, Field(gt=0.0)] = "mean"
 
 
-class FidelityEntry(_Frozen):
+class FidelityEntry(FileSchema):
     """One fidelity test of the model against reference data.
 
     ``reference`` is relative to the plan: a snapshot YAML (``kind: snapshot``), a time-history
@@ -308,7 +308,7 @@ class FidelityEntry(_Frozen):
         return self
 
 
-class CorridorSection(_Frozen):
+class CorridorSection(FileSchema):
     """The transition corridor of the plan's aircraft (:func:`hqcert.dynamics.corridor.
     transition_corridor`), computed, tabled and plotted in the report; it does not gate."""
 
@@ -324,7 +324,7 @@ class CorridorSection(_Frozen):
         return value
 
 
-class Settings(_Frozen):
+class Settings(FileSchema):
     """Numerical settings recorded with the results."""
 
     n_grid: Annotated[int, Field(ge=200, le=100000)] = 2000
@@ -332,7 +332,7 @@ class Settings(_Frozen):
     phase_delay_method: Literal["two_point", "fit"] = "two_point"
 
 
-class Plan(_Frozen):
+class Plan(FileSchema):
     """Top level of a plan file; ``model`` is relative to the plan's folder.
 
     ``criteria``: the user's criteria files (relative to the plan), read after the bundled ones
@@ -381,6 +381,11 @@ class Plan(_Frozen):
         fidelity_ids = [f.id for f in self.fidelity]
         if len(set(fidelity_ids)) != len(fidelity_ids) or set(fidelity_ids) & set(ids):
             raise ValueError("fidelity ids must be unique and differ from the check ids")
+        try:  # names become file names (Monte Carlo tables, saved batches): one file each
+            unique_safe_names(names, "condition name")
+            unique_safe_names([*ids, *fidelity_ids], "check id")
+        except InputError as exc:
+            raise ValueError(exc.message) from None
         for check in [*self.checks, *self.fidelity]:
             if check.condition not in names:
                 raise ValueError(
@@ -417,7 +422,37 @@ def load_plan(path: str | Path) -> tuple[Plan, Path]:
     file = Path(path)
     plan = validate(Plan, read_yaml(file), file=file)
     plan._file = file
+    model = (file.parent / plan.model).resolve()
     if plan.uncertainty_file is not None:
-        spec = load_uncertainty(file.parent / plan.uncertainty_file)
+        spec = load_uncertainty(
+            plan_reference(file, model, plan.uncertainty_file, "uncertainty_file")
+        )
         plan = plan.model_copy(update={"uncertainty": spec})
-    return plan, (file.parent / plan.model).resolve()
+    return plan, model
+
+
+def plan_reference(plan_file: Path, model: Path, reference: str, field: str) -> Path:
+    """A file named by a plan: relative to the plan, inside the plan's or the model's folder.
+
+    Parameters
+    ----------
+    plan_file : pathlib.Path
+        The plan.
+    model : pathlib.Path
+        The model file or folder of the plan.
+    reference : str
+        The path as written in the plan.
+    field : str
+        The plan field that names it (for the message).
+
+    Raises
+    ------
+    InputError
+        When it leaves both folders and no ``--allow-path`` folder holds it
+        (:func:`hqcert.reading.allowed_roots`).
+    """
+    model_folder = model if model.is_dir() else model.parent
+    plan_folder = Path(plan_file).resolve().parent
+    return confined_path(
+        reference, base=plan_folder, roots=(plan_folder, model_folder), file=plan_file, field=field
+    )

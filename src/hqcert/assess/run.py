@@ -19,7 +19,7 @@ from hqcert.assess.disturbances import transient_values, turbulence_response
 from hqcert.assess.kinds import Measured, kind_of
 from hqcert.assess.log import RunLog
 from hqcert.assess.matrix import assess_mhqrm
-from hqcert.assess.plan import Plan, TransientCheck, load_plan
+from hqcert.assess.plan import Plan, TransientCheck, load_plan, plan_reference
 from hqcert.assess.provenance import InputFile, input_file, provenance
 from hqcert.assess.results import (
     AssessmentResults,
@@ -224,6 +224,7 @@ def run_assessment(
             raise InputError(
                 f"fidelity test {entry.id} rests on {status} tolerances; strict runs refuse it"
             )
+    check_references(plan, Path(plan_path), model_path)  # before the analysis, not after it
     if aircraft is None:
         aircraft = load_model(model_path)
     inputs = _inputs(plan, plan_path, aircraft, library, tolerances)
@@ -350,7 +351,8 @@ def run_failures(
     if plan.failures is None:
         return (), {}
     log = log or RunLog()
-    catalogue = load_failures(plan_path.parent / plan.failures.file, aircraft)
+    file = plan_reference(plan_path, aircraft.folder, plan.failures.file, "failures.file")
+    catalogue = load_failures(file, aircraft)
     cases = {c.id: c for c in catalogue.failures}
     by_id = {c.id: c for c in plan.checks}
     conditions = {c.name: c for c in plan.conditions}
@@ -441,12 +443,29 @@ def _not_computed(check, criterion: Criterion, why: str, similarity: Similarity)
     return _verdict(check, criterion, measured, similarity)
 
 
+def check_references(plan: Plan, plan_path: Path, model: Path) -> None:
+    """Refuse a plan whose file references (reference data and flight logs, criteria files,
+    failures file) leave the plan's and model's folders.
+
+    See :func:`hqcert.assess.plan.plan_reference` (``--allow-path`` adds folders).
+    """
+    for i, entry in enumerate(plan.fidelity):
+        plan_reference(plan_path, model, entry.reference, f"fidelity.{i}.reference")
+        for j, record in enumerate(entry.log.records if entry.log is not None else ()):
+            plan_reference(plan_path, model, record, f"fidelity.{i}.log.records.{j}")
+    for i, criteria_file in enumerate(plan.criteria):
+        plan_reference(plan_path, model, criteria_file, f"criteria.{i}")
+    if plan.failures is not None:
+        plan_reference(plan_path, model, plan.failures.file, "failures.file")
+
+
 def run_plan_fidelity(
     plan: Plan, plan_path: Path, aircraft: Aircraft, tolerances, log: RunLog | None = None
 ) -> tuple[FidelityResult, ...]:
     """Every fidelity entry of a plan, in order (``log`` says each card as it is decided)."""
     log = log or RunLog()
     conditions = {c.name: c for c in plan.conditions}
+    check_references(plan, plan_path, aircraft.folder)
     cards = []
     for entry in plan.fidelity:
         log.stage(f"fidelity {entry.id}: {entry.kind} at {entry.condition}")

@@ -17,7 +17,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +26,7 @@ import pydantic
 
 from hqcert.assess.kinds import kind_of
 from hqcert.assess.log import RunLog
+from hqcert.atomic import safe_name
 from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, response_type
 from hqcert.criteria.library import CriteriaLibrary, levels
 from hqcert.criteria.similarity import AS_FULL_SIZE, load_similarity
@@ -40,6 +40,7 @@ from hqcert.uncertainty.nonlinear import nonlinear_path
 from hqcert.uncertainty.parametric import from_aircraft, resolve
 from hqcert.uncertainty.sampling import seed_streams
 from hqcert.uncertainty.spec import UncertaintySpec
+from hqcert.uncertainty.store import open_store
 
 #: Joint samples at which the additive parametric model is checked against exact models.
 INTERACTION_SAMPLES = 4
@@ -111,6 +112,11 @@ class UncertaintyResults:
                 condition: metric_summary(frame) for condition, frame in self.metrics.items()
             },
             "executor": self.options.executor,
+            "resume": {
+                name: frame.attrs["store"]
+                for name, frame in self.metrics.items()
+                if "store" in frame.attrs
+            },
             "sobol_indices": self.sobol,
             "muad_envelopes": self.envelopes,
         }
@@ -129,7 +135,7 @@ class UncertaintyResults:
         seed = self.spec.seed
         files = {f"mc-samples-seed{seed}.csv": self.design.frame().to_csv(lineterminator="\n")}
         for condition, frame in self.metrics.items():
-            name = f"mc-metrics-{slug(condition)}-seed{seed}.csv"
+            name = f"mc-metrics-{safe_name(condition)}-seed{seed}.csv"
             files[name] = frame.to_csv(lineterminator="\n")
         level_frame = pd.DataFrame(
             {
@@ -148,6 +154,8 @@ def run_uncertainty(
 ) -> UncertaintyResults:
     """The Monte Carlo of every check of ``plan`` (see the module text)."""
     spec: UncertaintySpec = plan.uncertainty
+    if options.store is not None:
+        open_store(options.store)
     parameters, origins = resolve(aircraft, spec.paths)
     design = montecarlo.draw(spec, parameters, origins)
     metrics, model_error, tracked, sobol, envelopes = {}, {}, {}, {}, {}
@@ -178,7 +186,7 @@ def run_uncertainty(
             plan.settings.pade_order,
             tuple(tracked[condition.name]),
         )
-        store = None if options.store is None else options.store / slug(condition.name)
+        store = None if options.store is None else options.store / safe_name(condition.name)
         label = f"Monte Carlo {condition.name}"
         batch = spec.batch_samples()
         options.log.stage(_study_line(label, "linear models", spec.samples, batch))
@@ -275,7 +283,8 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
             tuple(check.changes_deg),
             subset.ids,
         )
-        store = None if options.store is None else options.store / f"quickness-{check.id}"
+        name = f"quickness-{safe_name(check.id)}"
+        store = None if options.store is None else options.store / name
         label = f"Monte Carlo {check.id}"
         flights = 4 * len(check.changes_deg)  # manoeuvres flown per sample
         batch = spec.batch_samples(n)
@@ -331,11 +340,6 @@ def _quickness_probability(
         drivers,
         None,
     )
-
-
-def slug(name: str) -> str:
-    """A file-name-safe form of a condition or check name."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", name).strip("-") or "condition"
 
 
 MUAD_SAMPLES = 100

@@ -162,6 +162,7 @@ def _run_static(args) -> int:
         write_coefficient_table,
         write_uncertainty_parameters,
     )
+    from hqcert.atomic import fill, unique_safe_names
 
     items = _histories(_collect(args))
     groups: dict[str, list] = {}
@@ -176,6 +177,7 @@ def _run_static(args) -> int:
         groups.setdefault(_component(history, run), []).append(steady)
     if len(groups) > 1 and args.output and "{component}" not in args.output:
         raise InputError("with several components, --output must contain {component}")
+    unique_safe_names(groups, "component")  # two components must not share a file
     results = {
         name: static_derivatives(
             points,
@@ -203,12 +205,12 @@ def _run_static(args) -> int:
     entries = []
     for name, result in results.items():
         if args.output:
-            path = write_coefficient_table(args.output.replace("{component}", name), result)
+            path = write_coefficient_table(fill(args.output, "component", name), result)
             _wrote(args, path)
         if args.svg:
             from hqcert.report.aero_figures import coefficient_svg
 
-            _write_svg(args, args.svg.replace("{component}", name), coefficient_svg(result))
+            _write_svg(args, fill(args.svg, "component", name), coefficient_svg(result))
         entries += uncertainty_parameters(static=result, surface=args.surface or name)
     if args.uncertainty:
         path = write_uncertainty_parameters(args.uncertainty, entries)
@@ -553,8 +555,23 @@ def _print_interference(r) -> None:
     print(f"  {r.verdict}")
 
 
+def _check_outputs(args) -> None:
+    """Refuse unwritable output locations before reading any load file."""
+    from hqcert.atomic import check_output_file, check_output_folder
+
+    if args.output and args.derivatives_kind == "interference":
+        check_output_folder(args.output)
+    elif args.output:
+        check_output_file(args.output.replace("{component}", "component"))
+    if args.svg:
+        check_output_file(args.svg.replace("{component}", "component"))
+    if getattr(args, "uncertainty", None):
+        check_output_file(args.uncertainty)
+
+
 def run(args) -> int:
     """Run ``hqcert derivatives <kind>``; returns the exit code."""
+    _check_outputs(args)
     return {
         "static": _run_static,
         "dynamic": _run_dynamic,

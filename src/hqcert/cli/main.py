@@ -16,9 +16,11 @@ import sys
 from pathlib import Path
 
 from hqcert import __version__
+from hqcert.atomic import all_or_nothing, check_output_file, check_output_folder, safe_name
 from hqcert.axes import DEFAULT_BAND_RAD_S
 from hqcert.cli import options
 from hqcert.errors import AnalysisError, InputError, token
+from hqcert.reading import allowed_roots
 from hqcert.validation import PADE_ORDER_RANGE, SAMPLE_COUNT_RANGE
 
 EXIT_OK, EXIT_FAILED_CHECK, EXIT_BAD_INPUT, EXIT_INTERNAL, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
@@ -49,6 +51,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"hqcert {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
+    parser.add_argument(
+        "--allow-path",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="also allow file references of plans into DIR (default: only the plan's and the "
+        "model's folders); repeatable",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
 
     assess = sub.add_parser("assess", help="run an assessment plan and write the report")
@@ -247,21 +257,25 @@ def main(argv: list[str] | None = None) -> int:
     failed); Ctrl-C or SIGTERM give one line and 130.
     """
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # usage errors (one line, 2), --help and --version (0)
+        return exc.code if isinstance(exc.code, int) else EXIT_BAD_INPUT
     previous = _terminate_as_interrupt()
     try:
         from hqcert.validation import source_date
 
         source_date()  # a malformed SOURCE_DATE_EPOCH is refused before any work
-        if args.command == "derivatives":
-            from hqcert.cli import derivatives
+        with all_or_nothing(), allowed_roots(*args.allow_path):  # files appear together or not
+            if args.command == "derivatives":
+                from hqcert.cli import derivatives
 
-            return derivatives.run(args)
-        if args.command == "identify":
-            from hqcert.cli import identify
+                return derivatives.run(args)
+            if args.command == "identify":
+                from hqcert.cli import identify
 
-            return identify.run(args)
-        return _COMMANDS[args.command](args)
+                return identify.run(args)
+            return _COMMANDS[args.command](args)
     except BrokenPipeError:  # output piped into a reader that stopped early
         sys.stderr.close()
         return EXIT_OK
@@ -336,6 +350,11 @@ def _cmd_assess(args) -> int:
     from hqcert.resources import example_plan
 
     plan_path = Path(args.plan) if args.plan else example_plan()
+    check_output_folder(args.output or "reports")  # before the analysis, not after it
+    if args.resume:
+        from hqcert.uncertainty.store import open_store
+
+        open_store(args.resume)  # a file, or a folder that is not a store: refused now
     options = RunOptions(
         executor=args.executor,
         scheduler=args.scheduler,
@@ -351,7 +370,7 @@ def _cmd_assess(args) -> int:
         criteria=tuple(args.criteria),
         batch_size=args.batch_size,
     )
-    out_dir = Path(args.output) if args.output else Path("reports") / results.plan_name
+    out_dir = Path(args.output or Path("reports") / safe_name(results.plan_name, "plan name"))
     options.log.stage(f"write the report to {out_dir}")
     written = write_outputs(results, out_dir)
     options.log.stage("done")
@@ -604,8 +623,10 @@ def _cmd_linearize(args) -> int:
     speeds = args.speed_m_s
     if len(speeds) > 1 and "{speed}" not in args.out:
         raise InputError("with several --speed-m-s values, --out must contain {speed}")
+    targets = [check_output_file(args.out.replace("{speed}", f"{s:g}")) for s in speeds]
     aircraft = load_model(args.model)
-    for speed in speeds:
+    wrote = []
+    for speed, target in zip(speeds, targets, strict=True):
         if args.kind == "actuators":
             model = linearize_actuators(aircraft)
         else:
@@ -614,11 +635,12 @@ def _cmd_linearize(args) -> int:
                 linearize_closed_loop if args.kind == "closed_loop" else (linearize_bare_airframe)
             )
             model = build(aircraft, result)
-        path = save_linear(model, args.out.replace("{speed}", f"{speed:g}"))
-        print(
+        path = save_linear(model, target)  # staged: every speed's file appears, or none
+        wrote.append(
             f"wrote {path} ({len(model.states)} states, {len(model.inputs)} inputs, "
             f"{len(model.outputs)} outputs, {len(model.internal_delays)} internal delays)"
         )
+    print("\n".join(wrote))
     return EXIT_OK
 
 

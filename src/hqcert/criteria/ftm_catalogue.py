@@ -19,9 +19,7 @@ from typing import Annotated, Any, Literal, get_args
 import numpy as np
 from pydantic import (
     AfterValidator,
-    BaseModel,
     BeforeValidator,
-    ConfigDict,
     Field,
     ValidationInfo,
     field_validator,
@@ -33,6 +31,7 @@ from hqcert.errors import InputError
 from hqcert.ftm import signals
 from hqcert.model.files import read_yaml, validate
 from hqcert.resources import data_dir
+from hqcert.schema import FileSchema
 from hqcert.validation import find_by_id
 
 # FTM metrics that a criterion's metric family (``metric.name`` in ads33e.yaml) needs.
@@ -83,11 +82,7 @@ AmplitudePct = Annotated[float, Field(ge=-100.0, le=100.0), AfterValidator(_nonz
 Amplitudes = Annotated[tuple[AmplitudePct, ...], BeforeValidator(_one_or_more), Field(min_length=1)]
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
-
-
-class _Input(_Frozen):
+class _Input(FileSchema):
     """Fields shared by every input.
 
     Parameters
@@ -265,7 +260,7 @@ Input = Annotated[
 ]
 
 
-class FlightCondition(_Frozen):
+class FlightCondition(FileSchema):
     """Where the manoeuvre is flown.
 
     Parameters
@@ -318,7 +313,7 @@ def _criterion_fits(criterion_id: str, info: ValidationInfo) -> str:
     return criterion_id
 
 
-class FTM(_Frozen):
+class FTM(FileSchema):
     """One flight test manoeuvre.
 
     Parameters
@@ -421,7 +416,7 @@ class FTM(_Frozen):
         return signal
 
 
-class Catalogue(_Frozen):
+class Catalogue(FileSchema):
     """A versioned catalogue of flight test manoeuvres.
 
     Parameters

@@ -52,8 +52,6 @@ from typing import Annotated, Literal
 import numpy as np
 from pydantic import (
     AfterValidator,
-    BaseModel,
-    ConfigDict,
     Field,
     FiniteFloat,
     PrivateAttr,
@@ -67,6 +65,7 @@ from hqcert.errors import InputError
 from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 from hqcert.model.files import read_yaml, validate
 from hqcert.resources import data_dir
+from hqcert.schema import FileSchema
 from hqcert.validation import find_by_id
 
 Status = Literal["sourced", "provisional", "illustrative"]
@@ -97,10 +96,6 @@ def _non_blank(text: str) -> str:
 
 NonBlank = Annotated[str, AfterValidator(_non_blank)]
 Quantity = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")]
-
-
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
 
 
 @dataclass(frozen=True)
@@ -154,7 +149,7 @@ class Distances:
         return 100.0 * self.s_1 / gap if gap > _TOLERANCE else None
 
 
-class Metric(_Frozen):
+class Metric(FileSchema):
     """What a criterion reads: a chart point (``x``, ``y``) or scalar ``quantities``.
 
     Parameters
@@ -189,7 +184,7 @@ class Metric(_Frozen):
         return (self.x, self.y) if self.x is not None else self.quantities
 
 
-class Range(_Frozen):
+class Range(FileSchema):
     """Inclusive range of a quantity over which a criterion is defined.
 
     Parameters
@@ -214,7 +209,7 @@ class Range(_Frozen):
         return (self.min is None or value >= self.min) and (self.max is None or value <= self.max)
 
 
-class Limit(_Frozen):
+class Limit(FileSchema):
     """One scalar limit of a Level boundary.
 
     Parameters
@@ -272,7 +267,7 @@ class Limit(_Frozen):
         )
 
 
-class Limits(_Frozen):
+class Limits(FileSchema):
     """Scalar Level boundaries: every limit of a boundary must hold.
 
     Parameters
@@ -384,7 +379,7 @@ def _check_nested(
                 )
 
 
-class Boundary(_Frozen):
+class Boundary(FileSchema):
     """A chart boundary: polyline vertices ``(x, y)``.
 
     Parameters
@@ -424,7 +419,7 @@ def _check_monotone(points: tuple[tuple[float, float], ...], better: str) -> Non
             )
 
 
-class _Plane(_Frozen):
+class _Plane(FileSchema):
     """Level regions of a point ``(x, y)``: what charts and s-plane regions share.
 
     ``x_range`` and ``y_range`` are the figure's extents; their spans scale the distances of the
@@ -592,7 +587,7 @@ def _check_inside(level_1: Region, level_2: Region) -> None:
             )
 
 
-class Table(_Frozen):
+class Table(FileSchema):
     """Threshold limits per row.
 
     Parameters
@@ -617,7 +612,7 @@ class Table(_Frozen):
         return set().union(*(limits.quantities for limits in self.rows.values()))
 
 
-class Criterion(_Frozen):
+class Criterion(FileSchema):
     """One predicted-HQ criterion.
 
     Parameters
@@ -722,7 +717,7 @@ class Criterion(_Frozen):
         return self.metric.inputs
 
 
-class CriteriaLibrary(_Frozen):
+class CriteriaLibrary(FileSchema):
     """A versioned criteria file, or several merged by :func:`load_criteria`.
 
     Parameters

@@ -19,20 +19,17 @@ from dataclasses import dataclass, field
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+from pydantic import Field, FiniteFloat
 
 from hqcert.errors import InputError
 from hqcert.model.files import read_yaml, validate
 from hqcert.resources import data_dir
+from hqcert.schema import FileSchema
 
 Dimension = Literal["length", "time"]
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class _Rule(_Frozen):
+class _Rule(FileSchema):
     title: str
     source: str
     status: Literal["sourced", "provisional", "illustrative"]
@@ -40,13 +37,13 @@ class _Rule(_Frozen):
     unscaled: tuple[str, ...] = ()
 
 
-class _SimilarityFile(_Frozen):
+class _SimilarityFile(FileSchema):
     schema_version: Literal[1]
     rules: dict[str, _Rule] = Field(min_length=1)
     quantities: dict[str, dict[Dimension, FiniteFloat]]
 
 
-class SimilaritySpec(_Frozen):
+class SimilaritySpec(FileSchema):
     """The plan's ``similarity`` section.
 
     Parameters

@@ -57,13 +57,13 @@ from hqcert.dynamics.vehicle import N_RIGID, STATE_INDEX, build_vehicle
 from hqcert.errors import AnalysisError, InputError
 from hqcert.model.aircraft import (
     AttitudeCommandLaw,
-    Frozen,
     HeaveRateLaw,
     NonNegativeFloat,
     PositiveFloat,
     RateCommandLaw,
 )
 from hqcert.model.load import Aircraft
+from hqcert.schema import FileSchema
 
 ProbabilityClass = Literal["probable", "remote", "extremely_remote"]
 MHQRM_ROW = {
@@ -80,7 +80,7 @@ _CaseId = Annotated[str, Field(pattern=r"^[a-z0-9][a-z0-9_.\-]*$")]
 
 
 # ----------------------------------------------------------------------------- schema
-class _Case(Frozen):
+class _Case(FileSchema):
     id: _CaseId
     description: str
     probability_class: ProbabilityClass
@@ -181,7 +181,7 @@ FailureCase = Annotated[
 ]
 
 
-class FailureCatalogue(Frozen):
+class FailureCatalogue(FileSchema):
     """A failure catalogue file."""
 
     schema_version: Literal[1] = 1

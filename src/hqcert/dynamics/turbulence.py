@@ -71,7 +71,8 @@ from hqcert.dynamics.wind import (
     mean_wind_speed_m_s,
 )
 from hqcert.errors import InputError
-from hqcert.model.aircraft import Frozen, NonNegativeFloat, PositiveFloat
+from hqcert.model.aircraft import NonNegativeFloat, PositiveFloat
+from hqcert.schema import FileSchema
 from hqcert.validation import positive_float
 
 LOW_ALTITUDE_FLOOR_FT = 10.0
@@ -601,7 +602,7 @@ def _rows_times(rows: np.ndarray, matrix: np.ndarray) -> np.ndarray:
 Status = Literal["sourced", "provisional", "illustrative"]
 
 
-class TurbulenceLevel(Frozen):
+class TurbulenceLevel(FileSchema):
     """One disturbance level: its reference wind W20 and where the number comes from."""
 
     w20_kt: NonNegativeFloat
@@ -614,7 +615,7 @@ class TurbulenceLevel(Frozen):
         return self.w20_kt * KNOT_M_S
 
 
-class TurbulenceModelSpec(Frozen):
+class TurbulenceModelSpec(FileSchema):
     model: Literal["mil-f-8785c-low-altitude"]
     form: Literal["dryden", "von_karman"] = "dryden"
     sigma_w_over_w20: PositiveFloat
@@ -625,7 +626,7 @@ class TurbulenceModelSpec(Frozen):
     status_note: str = ""
 
 
-class ShearSpec(Frozen):
+class ShearSpec(FileSchema):
     law: Literal["log", "power"]
     reference_height_ft: PositiveFloat
     roughness_length_ft: dict[Literal["category_c", "other"], PositiveFloat]
@@ -644,14 +645,14 @@ class ShearSpec(Frozen):
         )
 
 
-class HoverSpec(Frozen):
+class HoverSpec(FileSchema):
     transport_speed: Literal["mean_wind"]
     mean_wind_flown: bool = False
     status: Status
     note: str
 
 
-class RecordSpec(Frozen):
+class RecordSpec(FileSchema):
     """Default turbulence record: measured length, step, seed, height, and the lead-in flown
     before the measured window (the record fades in over ``fade_in_s`` of it)."""
 
@@ -663,7 +664,7 @@ class RecordSpec(Frozen):
     fade_in_s: NonNegativeFloat = 0.0
 
 
-class DisturbanceLevels(Frozen):
+class DisturbanceLevels(FileSchema):
     """``requirements/disturbances.yaml``: the atmospheric disturbance levels of the MHQRM."""
 
     schema_version: Literal[1] = 1

@@ -62,12 +62,13 @@ from typing import Literal
 import numpy as np
 import pandas as pd
 import scipy.io
-from pydantic import BaseModel, ConfigDict, Field, FiniteFloat
+from pydantic import Field, FiniteFloat
 from scipy import signal
 
 from hqcert.dynamics.closed_loop import PILOT_INPUTS
 from hqcert.errors import InputError
 from hqcert.model.files import read_yaml, validate
+from hqcert.schema import FileSchema
 from hqcert.validation import finite_float
 
 TIME = "time_s"
@@ -102,9 +103,7 @@ _GRID_RTOL = 1e-9
 Origin = Literal["flight_test", "simulation", "synthetic"]
 
 
-class _Sidecar(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
+class _Sidecar(FileSchema):
     origin: Origin | None = None
     description: str | None = None
     units: dict[str, str] = Field(default_factory=dict)
@@ -113,17 +112,13 @@ class _Sidecar(BaseModel):
     notes: str | None = None
 
 
-class _SnapshotEntry(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
+class _SnapshotEntry(FileSchema):
     condition: str
     values: dict[str, FiniteFloat] = Field(min_length=1)
     units: dict[str, str]
 
 
-class _SnapshotFile(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
+class _SnapshotFile(FileSchema):
     origin: Origin | None = None
     description: str | None = None
     mapping: dict[str, str] = Field(default_factory=dict)

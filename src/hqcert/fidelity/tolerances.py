@@ -14,8 +14,6 @@ from typing import Annotated, Any, Literal
 from numpy.typing import ArrayLike
 from pydantic import (
     AfterValidator,
-    BaseModel,
-    ConfigDict,
     Field,
     NonNegativeFloat,
     NonNegativeInt,
@@ -29,6 +27,7 @@ from pydantic import (
 from hqcert.errors import InputError
 from hqcert.model.files import read_yaml_with_overrides, validate
 from hqcert.resources import data_dir
+from hqcert.schema import FileSchema
 from hqcert.validation import find_by_id
 
 #: The bundled tolerance file in ``requirements/``.
@@ -67,11 +66,7 @@ Quantity = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")]
 Fraction = Annotated[float, Field(gt=0.0, lt=1.0)]
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class SiValue(_Frozen):
+class SiValue(FileSchema):
     """The table's SI equivalent of an absolute tolerance.
 
     Parameters
@@ -86,7 +81,7 @@ class SiValue(_Frozen):
     unit: NonBlank
 
 
-class Check(_Frozen):
+class Check(FileSchema):
     """One tolerance on one quantity of a test (the fields are described in the file header).
 
     Parameters
@@ -172,7 +167,7 @@ class Check(_Frozen):
         return self
 
 
-class FstdTest(_Frozen):
+class FstdTest(FileSchema):
     """One FSTD validation test.
 
     Parameters
@@ -257,7 +252,7 @@ class FstdTest(_Frozen):
         return CAVEATS.get(self.status)
 
 
-class ControlDynamicsMethod(_Frozen):
+class ControlDynamicsMethod(FileSchema):
     """The control-dynamics (free response) comparison method.
 
     Parameters
@@ -319,7 +314,7 @@ class ControlDynamicsMethod(_Frozen):
         return self.T_A1 if n == 1 else self.T_An
 
 
-class EvtolQuantity(_Frozen):
+class EvtolQuantity(FileSchema):
     """The eVTOL quantity compared in place of a helicopter quantity.
 
     Parameters
@@ -340,7 +335,7 @@ class EvtolQuantity(_Frozen):
     note: NonBlank
 
 
-class RelBasisText(_Frozen):
+class RelBasisText(FileSchema):
     """Meaning of each ``rel_basis`` (text of the reference)."""
 
     full_scale: NonBlank
@@ -349,7 +344,7 @@ class RelBasisText(_Frozen):
     reference_change: NonBlank
 
 
-class ToleranceSemantics(_Frozen):
+class ToleranceSemantics(FileSchema):
     """The rules that apply the tolerances (text of the reference, and how hqcert applies them)."""
 
     greater_of: NonBlank
@@ -403,7 +398,7 @@ class EvaluationContext:
     aliases: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
 
 
-class ToleranceLibrary(_Frozen):
+class ToleranceLibrary(FileSchema):
     """The FSTD validation tests of a tolerance file.
 
     Parameters

@@ -6,11 +6,11 @@ from typing import Literal
 
 from pydantic import Field
 
-from hqcert.mhqrm.matrix import _Frozen
+from hqcert.schema import FileSchema
 from hqcert.statistics import wilson_interval
 
 
-class ConfidenceRule(_Frozen):
+class ConfidenceRule(FileSchema):
     """When a cell counts as compliant: ``P(rating at least as good as required) ≥ confidence``.
 
     Parameters

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import ConfigDict, Field, model_validator
 
 from hqcert.criteria.library import Status
 from hqcert.errors import InputError
@@ -16,15 +16,12 @@ from hqcert.mhqrm.inputs import CellKey, RequiredRating
 from hqcert.mhqrm.ratings import RATING_ORDER, Rating
 from hqcert.model.files import read_yaml_with_overrides, validate
 from hqcert.resources import data_dir
+from hqcert.schema import FileSchema
 
 MHQRM_FILE = "mhqrm-vtol2135.yaml"
 
 
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class RatingDefinition(_Frozen):
+class RatingDefinition(FileSchema):
     """One MHQRM rating: its HQR range (Cooper-Harper) and meaning."""
 
     name: str
@@ -36,7 +33,7 @@ class RatingDefinition(_Frozen):
     status_note: str | None = None
 
 
-class ProbabilityBands(_Frozen):
+class ProbabilityBands(FileSchema):
     """Failure-condition probability bands per flight hour (as text, as the reference has them)."""
 
     model_config = ConfigDict(frozen=True, extra="allow")
@@ -44,7 +41,7 @@ class ProbabilityBands(_Frozen):
     status_note: str
 
 
-class DisturbanceAssumption(_Frozen):
+class DisturbanceAssumption(FileSchema):
     """An applicant's numeric assumption for the disturbance levels (not a regulatory value)."""
 
     model: str
@@ -54,7 +51,7 @@ class DisturbanceAssumption(_Frozen):
     status_note: str
 
 
-class Dimension(_Frozen):
+class Dimension(FileSchema):
     """One axis of the matrix: its levels, most favourable first."""
 
     levels: tuple[str, ...] = Field(min_length=1)
@@ -80,13 +77,13 @@ class Dimension(_Frozen):
         return self
 
 
-class Dimensions(_Frozen):
+class Dimensions(FileSchema):
     flight_envelope: Dimension
     atmospheric_disturbance: Dimension
     failure_condition: Dimension
 
 
-class NoteSemantics(_Frozen):
+class NoteSemantics(FileSchema):
     """What a note does to the cells that carry it (see the module docstring)."""
 
     transient: bool = False
@@ -97,19 +94,19 @@ class NoteSemantics(_Frozen):
     minimum_rating_otherwise: Rating | None = None
 
 
-class Note(_Frozen):
+class Note(FileSchema):
     text: str
     semantics: NoteSemantics
 
 
-class Cell(_Frozen):
+class Cell(FileSchema):
     """A cell of a phase table: the minimum rating (``n/a``: not assessed) and its notes."""
 
     rating: Literal["SAT", "ADQ", "CON", "n/a"] | None = None
     notes: tuple[str, ...] = ()
 
 
-class PhaseTable(_Frozen):
+class PhaseTable(FileSchema):
     """The matrix of one phase of flight: ``cells[failure][disturbance][envelope]``."""
 
     label: str
@@ -128,7 +125,7 @@ def _same(phase: str, where: str, found, axis: tuple[str, tuple[str, ...]]) -> N
         )
 
 
-class MhqrmDefinition(_Frozen):
+class MhqrmDefinition(FileSchema):
     """The MHQRM matrix file (``requirements/mhqrm-vtol2135.yaml``)."""
 
     schema_version: Literal[1]

@@ -14,7 +14,9 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
+
+from hqcert.schema import FileSchema
 
 PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
@@ -22,13 +24,7 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 Vector3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
 
 
-class Frozen(BaseModel):
-    """Base of every schema: immutable, unknown keys refused, NaN/inf refused."""
-
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
-
-
-class TablePath(Frozen):
+class TablePath(FileSchema):
     """Reference to a CSV table inside the model folder.
 
     Parameters
@@ -54,7 +50,7 @@ class TablePath(Frozen):
         return value
 
 
-class Inertia(Frozen):
+class Inertia(FileSchema):
     """Moments and product of inertia about the CG in body axes [kg m^2].
 
     ``ixz_kg_m2`` is the product ∫ x z dm (the inertia tensor carries −Ixz off the diagonal).
@@ -87,19 +83,19 @@ class Inertia(Frozen):
         )
 
 
-class MassProperties(Frozen):
+class MassProperties(FileSchema):
     mass_kg: PositiveFloat
     cg_m: Vector3 = Field(description="CG position in the geometry frame [m]")
     inertia: Inertia
 
 
-class ReferenceGeometry(Frozen):
+class ReferenceGeometry(FileSchema):
     wing_area_m2: PositiveFloat
     chord_m: PositiveFloat
     span_m: PositiveFloat
 
 
-class Motor(Frozen):
+class Motor(FileSchema):
     """First-order motor/ESC speed dynamics with limits.
 
     Parameters
@@ -124,7 +120,7 @@ class Motor(Frozen):
         return self
 
 
-class StoppedRotor(Frozen):
+class StoppedRotor(FileSchema):
     """Loads of a stopped lift rotor (motor off, blades parked aligned with the flight direction).
 
     The rotor then carries only drag, ``F = −½ ρ |V| (f_x V_x, f_y V_y, f_z V_z)`` with the hub's
@@ -142,7 +138,7 @@ class StoppedRotor(Frozen):
     normal_drag_area_m2: NonNegativeFloat
 
 
-class LiftRotorType(Frozen):
+class LiftRotorType(FileSchema):
     """A fixed-pitch lift propeller type.
 
     ``performance_table`` columns: ``mu`` (edgewise advance ratio V_edge/(ΩR)), ``lambda_c``
@@ -161,7 +157,7 @@ class LiftRotorType(Frozen):
     stopped: StoppedRotor | None = None
 
 
-class PusherType(Frozen):
+class PusherType(FileSchema):
     """A pusher propeller type; ``performance_table`` columns ``advance_ratio`` (V/(nD)), ``ct``,
     ``cp`` with T = ct ρ n^2 D^4 and P = cp ρ n^3 D^5 (n in rev/s)."""
 
@@ -171,7 +167,7 @@ class PusherType(Frozen):
     motor: Motor
 
 
-class RotorInstance(Frozen):
+class RotorInstance(FileSchema):
     """One installed rotor.
 
     Parameters
@@ -192,7 +188,7 @@ class RotorInstance(Frozen):
     spin: Literal["cw", "ccw"]
 
 
-class DynamicDerivatives(Frozen):
+class DynamicDerivatives(FileSchema):
     """Rate derivatives per radian of non-dimensional rate q c/(2V), p b/(2V), r b/(2V).
 
     The flight model applies ``cl_q``, ``cm_q`` (pitch rate), ``croll_p`` (roll damping) and
@@ -207,7 +203,7 @@ class DynamicDerivatives(Frozen):
     cn_r_per_rad: FiniteFloat = 0.0
 
 
-class LateralDerivatives(Frozen):
+class LateralDerivatives(FileSchema):
     """Sideslip derivatives [1/rad]."""
 
     cy_beta_per_rad: FiniteFloat = 0.0
@@ -215,7 +211,7 @@ class LateralDerivatives(Frozen):
     cn_beta_per_rad: FiniteFloat = 0.0
 
 
-class Surface(Frozen):
+class Surface(FileSchema):
     """An aerodynamic surface (or wing+fuselage) with its coefficient table versus α.
 
     ``coefficients`` columns: ``alpha_deg`` (local angle of attack including incidence,
@@ -235,7 +231,7 @@ class Surface(Frozen):
     lateral: LateralDerivatives = LateralDerivatives()
 
 
-class ControlSurface(Frozen):
+class ControlSurface(FileSchema):
     """A movable surface, deflection δ [rad] within ±``limit_deg``, positive trailing edge down
     (elevator; right aileron) or left (rudder).
 
@@ -263,7 +259,7 @@ class ControlSurface(Frozen):
         return self
 
 
-class Interference(Frozen):
+class Interference(FileSchema):
     """Rotor-wake interference tables (long format, complete grid of ``alpha_deg`` ×
     ``airspeed_m_s``).
 
@@ -280,7 +276,7 @@ class Interference(Frozen):
     rotors: TablePath | None = None
 
 
-class Mixer(Frozen):
+class Mixer(FileSchema):
     """Allocation of the virtual commands [thrust N, roll N m, pitch N m, yaw N m] to the lift
     rotors' thrusts (and through the static thrust curve to rotor-speed commands).
 
@@ -303,7 +299,7 @@ class Mixer(Frozen):
         return self
 
 
-class AttitudeCommandLaw(Frozen):
+class AttitudeCommandLaw(FileSchema):
     """Attitude command / attitude hold (ACAH) on pitch or roll.
 
     Command θc = stick_gain · δ through a first-order command filter; moment command
@@ -318,7 +314,7 @@ class AttitudeCommandLaw(Frozen):
     integral_gain_nm_per_rad_s: NonNegativeFloat = 0.0
 
 
-class RateCommandLaw(Frozen):
+class RateCommandLaw(FileSchema):
     """Rate command on pitch, roll or yaw: rc = stick_gain · δ (first-order filtered);
     moment command N = K_rate (rc − r) + K_int ∫(rc − r)  [N m]."""
 
@@ -329,7 +325,7 @@ class RateCommandLaw(Frozen):
     integral_gain_nm_per_rad: NonNegativeFloat = 0.0
 
 
-class HeaveRateLaw(Frozen):
+class HeaveRateLaw(FileSchema):
     """Vertical-rate command: ḣc = stick_gain · δ; thrust command
     ΔT = K_rate (ḣc − ḣ) + K_int ∫(ḣc − ḣ)  [N]."""
 
@@ -354,7 +350,7 @@ FEEDBACK_GAINS = (
 """Gain fields of the axis laws that a :class:`GainSchedule` may schedule."""
 
 
-class GainSchedule(Frozen):
+class GainSchedule(FileSchema):
     """Feedback gains of the control laws versus trim airspeed (gain scheduling by speed).
 
     For each axis (``pitch``, ``roll``, ``yaw``, ``heave``) a mapping from a gain field of that
@@ -396,7 +392,7 @@ class GainSchedule(Frozen):
         }
 
 
-class ControlLaws(Frozen):
+class ControlLaws(FileSchema):
     """Flight control laws: pilot inputs in % of stick travel (±100 %), positive for nose up
     (longitudinal), right roll (lateral), nose right (pedal) and climb (collective).
 
@@ -438,7 +434,7 @@ class ControlLaws(Frozen):
         return self.model_copy(update=update)
 
 
-class AircraftFile(Frozen):
+class AircraftFile(FileSchema):
     """Top level of ``aircraft.yaml``."""
 
     schema_version: Literal[1] = 1

@@ -42,7 +42,7 @@ import pydantic
 import scipy.io
 import scipy.sparse
 import yaml
-from pydantic import ConfigDict, Field
+from pydantic import Field
 from pydantic_core import PydanticCustomError
 
 from hqcert.atomic import write_bytes_atomic, write_text_atomic
@@ -50,6 +50,7 @@ from hqcert.errors import InputError, clip
 from hqcert.model.files import read_yaml, validate
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
 from hqcert.reading import input_file
+from hqcert.schema import FileSchema
 
 YAML_SUFFIXES = (".yaml", ".yml")
 MAT_SUFFIX = ".mat"
@@ -91,11 +92,7 @@ def _unique_names(items: list[Any]) -> list[Any]:
     return items
 
 
-class _Strict(pydantic.BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
-
-
-class SignalSpec(_Strict):
+class SignalSpec(FileSchema):
     """A state or output: ``name`` and ``unit``."""
 
     name: Name
@@ -108,14 +105,14 @@ class InputSpec(SignalSpec):
     delay_s: Delay_s = 0.0
 
 
-class InternalDelaySpec(_Strict):
+class InternalDelaySpec(FileSchema):
     """An internal delay channel with its delay ``delay_s`` [s]."""
 
     name: Name
     delay_s: Delay_s
 
 
-class LinearModelFile(_Strict):
+class LinearModelFile(FileSchema):
     """Schema of a YAML linear-model file (see the module docstring)."""
 
     name: str

@@ -11,9 +11,7 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import re
-import tempfile
 from pathlib import Path
 
 import jinja2
@@ -22,6 +20,7 @@ from markupsafe import Markup
 
 from hqcert.assess.kinds import KINDS
 from hqcert.assess.results import AssessmentResults, CheckResult
+from hqcert.atomic import all_or_nothing, write_bytes_atomic
 from hqcert.formatting import format_number, format_quantity, negligible, unit_of
 from hqcert.report.corridor_figures import corridor_svg
 from hqcert.report.figures import (
@@ -261,30 +260,9 @@ def render_outputs(results: AssessmentResults, mhqrm=None) -> dict[str, bytes]:
 
 
 def _write_all_atomic(folder: Path, files: dict[str, bytes]) -> list[Path]:
-    """Stage every file as a temporary file in ``folder``, then rename them into place.
-
-    Until the renames start, nothing in ``folder`` changes; on any error the temporary files
-    are removed. The renames themselves are atomic per file and run back to back.
-    """
-    folder.mkdir(parents=True, exist_ok=True)
-    umask = os.umask(0)
-    os.umask(umask)
-    staged: list[tuple[str, Path]] = []
-    try:
-        for name, data in files.items():
-            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=folder)
-            staged.append((tmp, folder / name))
-            os.fchmod(fd, 0o666 & ~umask)  # mkstemp creates 0600; give the usual file mode
-            with os.fdopen(fd, "wb") as handle:
-                handle.write(data)
-                handle.flush()
-                os.fsync(handle.fileno())
-        for tmp, target in staged:
-            os.replace(tmp, target)
-    finally:
-        for tmp, _ in staged:
-            Path(tmp).unlink(missing_ok=True)
-    return [target for _, target in staged]
+    """Stage every file in ``folder``, then rename them into place together (or not at all)."""
+    with all_or_nothing():
+        return [write_bytes_atomic(folder / name, data) for name, data in files.items()]
 
 
 def write_outputs(results: AssessmentResults, out_dir: str | Path, mhqrm=None) -> list[Path]:

@@ -2,16 +2,16 @@
 
 A run is a pure function of (model, parameters, distributions, seed, sample count, metric
 settings): the design is drawn in full from the seed first, batches are slices of it, and each
-batch's metrics are saved as ``batch-<first sample>.parquet`` next to a manifest that records
-what produced them. A run that finds a matching manifest reuses the saved batches (resume);
-a manifest that does not match is an error rather than a silent mix of two studies.
+batch's metrics are saved in a store (:mod:`hqcert.uncertainty.store`: a manifest of what
+produced them and the SHA-256 of every batch). A run that finds a matching manifest reuses the
+batches whose hashes match and recomputes the others; a manifest of another study is an error
+rather than a silent mix of two studies.
 """
 
 from __future__ import annotations
 
 import hashlib
-import io
-import json
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from hqcert.atomic import write_bytes_atomic, write_text_atomic
 from hqcert.dynamics.trim import TrimResult
 from hqcert.errors import InputError
 from hqcert.extras import require
@@ -32,8 +31,7 @@ from hqcert.uncertainty.parameters import Parameter
 from hqcert.uncertainty.parametric import ParametricModel
 from hqcert.uncertainty.sampling import correlate, seed_streams, to_values, unit_design
 from hqcert.uncertainty.spec import UncertaintySpec
-
-MANIFEST = "manifest.json"
+from hqcert.uncertainty.store import resume
 
 
 @dataclass(frozen=True)
@@ -188,10 +186,17 @@ def run(
     """
     n = design.values.shape[0]
     starts = list(range(0, n, batch_size))
+    saved = None
     done: dict[int, pd.DataFrame] = {}
     if store is not None:
         require("pyarrow", "a resumable Monte Carlo store (--resume)")
-        done = _resume(store, _manifest(study, design, batch_size, evaluate))
+        saved = resume(store, _study_identity(study, design, batch_size, evaluate), n, batch_size)
+        done = dict(saved.batches)
+        for name in saved.recomputed:
+            print(
+                f"hqcert: {store / name}: does not match its SHA-256 in the manifest; recomputed",
+                file=sys.stderr,
+            )
     todo = [(s, (s, design.values[s : s + batch_size])) for s in starts if s not in done]
     bar = None if progress is None else progress(len(starts), len(starts) - len(todo))
     try:
@@ -199,19 +204,20 @@ def run(
             evaluate, study, todo, executor=executor, scheduler=scheduler, workers=workers
         ):
             done[start] = frame
-            if store is not None:
-                buffer = io.BytesIO()
-                frame.to_parquet(buffer)
-                write_bytes_atomic(store / f"batch-{start:09d}.parquet", buffer.getvalue())
+            if saved is not None:
+                saved.save(start, frame)
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
-    return pd.concat([done[s] for s in starts])
+    result = pd.concat([done[s] for s in starts])
+    if saved is not None:
+        result.attrs["store"] = saved.summary()
+    return result
 
 
-def _manifest(study, design: Design, batch_size: int, evaluate: Callable) -> dict:
+def _study_identity(study, design: Design, batch_size: int, evaluate: Callable) -> dict:
     values = hashlib.sha256(np.ascontiguousarray(design.values).tobytes()).hexdigest()
     return {
         "evaluate": f"{evaluate.__module__}.{evaluate.__qualname__}",
@@ -222,26 +228,3 @@ def _manifest(study, design: Design, batch_size: int, evaluate: Callable) -> dic
         "samples": int(design.values.shape[0]),
         "batch_size": batch_size,
     }
-
-
-def _resume(store: Path, manifest: dict) -> dict[int, pd.DataFrame]:
-    store.mkdir(parents=True, exist_ok=True)
-    path = store / MANIFEST
-    if path.exists():
-        try:
-            saved = json.loads(path.read_text())
-        except json.JSONDecodeError:
-            raise InputError("saved Monte Carlo manifest is not valid JSON", file=path) from None
-        if saved != manifest:
-            changed = sorted(k for k in manifest if saved.get(k) != manifest[k])
-            raise InputError(
-                f"the saved batches belong to another study (different {', '.join(changed)}); "
-                "remove the folder or choose another one",
-                file=path,
-            )
-    else:
-        write_text_atomic(path, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
-    done = {}
-    for file in sorted(store.glob("batch-*.parquet")):
-        done[int(file.stem.split("-")[1])] = pd.read_parquet(file)
-    return done

@@ -32,17 +32,14 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
 from scipy import stats
 
 from hqcert.model.files import read_yaml, validate
+from hqcert.schema import FileSchema
 from hqcert.validation import SAMPLE_COUNT_RANGE
 
 Sampler = Literal["sobol", "lhs", "random"]
-
-
-class _Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", allow_inf_nan=False)
 
 
 _SPREAD_FIELDS = (
@@ -51,7 +48,7 @@ _SPREAD_FIELDS = (
 )
 
 
-class ParameterSpec(_Frozen):
+class ParameterSpec(FileSchema):
     """One uncertain parameter and its distribution."""
 
     path: str = Field(min_length=1)
@@ -135,7 +132,7 @@ class ParameterSpec(_Frozen):
         return stats.lognorm(self.sigma_log, scale=median)
 
 
-class Correlation(_Frozen):
+class Correlation(FileSchema):
     """A correlation group: a common correlation ``rho`` or a full matrix (Gaussian copula)."""
 
     parameters: tuple[str, ...] = Field(min_length=2)
@@ -166,14 +163,14 @@ class Correlation(_Frozen):
         return np.full((n, n), self.rho) + (1.0 - self.rho) * np.eye(n)
 
 
-class SensitivitySettings(_Frozen):
+class SensitivitySettings(FileSchema):
     """Variance-based (Sobol) indices; rank correlations are always computed."""
 
     sobol: bool = False
     sobol_base_samples: Annotated[int, Field(ge=16, le=65536)] = 256
 
 
-class UncertaintySpec(_Frozen):
+class UncertaintySpec(FileSchema):
     """How many samples, how drawn, of which parameters; how the probabilities are judged.
 
     ``batch_size``: samples per batch (the numbers do not depend on it); by default a tenth of a
