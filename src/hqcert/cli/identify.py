@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import sys
 
+from hqcert.cli import options
 from hqcert.errors import InputError
 
 EXIT_OK = 0
@@ -34,24 +35,32 @@ def add_parser(sub) -> None:
         "--output", required=True, nargs="+", help="output signal(s): name or name:unit"
     )
     cmd.add_argument(
-        "--window", type=float, nargs=2, metavar=("START", "END"), help="time window [s]"
+        "--window",
+        type=options.non_negative,
+        nargs=2,
+        metavar=("START", "END"),
+        help="time window [s]",
     )
     cmd.add_argument(
-        "--band", type=float, nargs=2, metavar=("LO", "HI"), help="analysis band [rad/s]"
+        "--band", type=options.positive, nargs=2, metavar=("LO", "HI"), help="analysis band [rad/s]"
     )
-    cmd.add_argument("--windows", type=float, nargs="+", metavar="S", help="window lengths [s]")
+    cmd.add_argument(
+        "--windows", type=options.positive, nargs="+", metavar="S", help="window lengths [s]"
+    )
     cmd.add_argument(
         "--integrate", action="store_true", help="the outputs are rates: integrate to attitude"
     )
     cmd.add_argument("--response-type", choices=["rate", "acah"], default="rate")
-    cmd.add_argument("--coherence-min", type=float, default=0.6, help="coherent-band threshold")
+    cmd.add_argument(
+        "--coherence-min", type=options.probability, default=0.6, help="coherent-band threshold"
+    )
     cmd.add_argument(
         "--trim",
         default="mean",
         help="trim removed: 'mean' (default), 'none' or seconds of the initial span averaged",
     )
     cmd.add_argument(
-        "--sample-interval-s", type=float, help="grid step (default: slowest log rate)"
+        "--sample-interval-s", type=options.positive, help="grid step (default: slowest log rate)"
     )
     cmd.add_argument("--json", action="store_true", help="print the result as JSON")
     cmd.add_argument("--svg", help="figure to write ({output} for several outputs)")
@@ -84,15 +93,17 @@ def run(args) -> int:
         print(json.dumps(result.to_dict(), indent=2))
     else:
         _print_text(result)
+    from hqcert.atomic import fill, unique_safe_names
+
+    unique_safe_names([o.output for o in result.outputs], "output signal")
     for output in result.outputs:
-        name = _file_safe(output.output)
         if args.csv:
-            _write_csv(args, args.csv.replace("{output}", name), output)
+            _write_csv(args, fill(args.csv, "output", output.output), output)
         if args.svg:
             from hqcert.atomic import write_text_atomic
             from hqcert.report.flight_figures import identified_svg
 
-            path = args.svg.replace("{output}", name)
+            path = fill(args.svg, "output", output.output)
             title = f"{output.output} / {result.input}" + (
                 " (bandwidth of its integral, the attitude)" if result.integrate else ""
             )
@@ -158,10 +169,6 @@ def _write_csv(args, path: str, output) -> None:
     )
     write_text_atomic(path, frame.to_csv(index=False, float_format="%.9g"))
     _wrote(args, path)
-
-
-def _file_safe(name: str) -> str:
-    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
 
 
 def _wrote(args, path) -> None:

@@ -169,7 +169,10 @@ def build_parser() -> argparse.ArgumentParser:
     cor = sub.add_parser("corridor", help="transition corridor: pitch range that trims per speed")
     cor.add_argument("model", help="aircraft.yaml or its folder")
     cor.add_argument(
-        "--speed-m-s", type=float, nargs="+", default=[0.0, 4.0, 8.0, 12.0, 14.0, 16.0, 20.0]
+        "--speed-m-s",
+        type=options.non_negative,
+        nargs="+",
+        default=[0.0, 4.0, 8.0, 12.0, 14.0, 16.0, 20.0],
     )
     cor.add_argument("--plot", help="write the corridor plot (.png, .svg or .pdf)")
     cor.add_argument("--json", action="store_true")

@@ -27,6 +27,7 @@ from hqcert.errors import InputError
 from hqcert.extras import require
 from hqcert.fidelity.reference_data import UNITS, load_reference
 from hqcert.flightdata.signals import SignalSpec
+from hqcert.reading import input_file
 
 FORMATS = {".csv": "csv", ".ulg": "ulog", ".bin": "dataflash"}
 _US = 1e-6
@@ -89,9 +90,7 @@ def read_signals(path, specs: list[SignalSpec]) -> dict[str, RawSignal]:
         field, with the available names), a log signal without a unit, a CSV unit that disagrees
         with the header, non-finite values, or sample times that do not increase.
     """
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("file not found", file=file)
+    file = input_file(path, "flight log")
     kind = log_format(file)
     if kind == "csv":
         return _read_csv(file, specs)
