@@ -93,6 +93,7 @@ def _close(a, b, rtol=RTOL, atol=0.0) -> bool:
 
 
 # ----------------------------------------------------------------------------- vs single
+@pytest.mark.slow
 @pytest.mark.parametrize("case", ["hover", "forward"])
 def test_bandwidth_matches_single_function(case, request):
     batch, _, result = request.getfixturevalue(case)

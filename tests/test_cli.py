@@ -25,6 +25,7 @@ def _plan_copy(model_folder, tmp_path, change=None):
     return path
 
 
+@pytest.mark.slow
 def test_assess_fast_plan_passes_and_writes_report(tmp_path, capsys):
     out = tmp_path / "report"
     assert main(["assess", str(FAST_PLAN), "--output", str(out)]) == 0
@@ -51,6 +52,7 @@ def test_assess_fast_plan_passes_and_writes_report(tmp_path, capsys):
     assert "polimi-evtol" in html and "SHA-256" in html
 
 
+@pytest.mark.slow
 def test_assess_default_output_is_reports_plan_name(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert main(["assess", str(FAST_PLAN)]) == 0
@@ -69,6 +71,7 @@ def _edit_laws(model_folder, **changes):
     aircraft.write_text(yaml.safe_dump(data, sort_keys=False))
 
 
+@pytest.mark.slow
 def test_failing_gate_exits_1_and_names_the_check(model_copy, tmp_path, capsys):
     # a soft pitch attitude loop (omega_BW about 1.0 rad/s) falls in Level 2 of the chart
     _edit_laws(
@@ -93,6 +96,7 @@ def test_failing_gate_exits_1_and_names_the_check(model_copy, tmp_path, capsys):
     assert "Level 2" in failed[0].find("failure").get("message")
 
 
+@pytest.mark.slow
 def test_unstable_closed_loop_fails_with_the_mode_named(model_copy, tmp_path, capsys):
     _edit_laws(model_copy, computation_delay_s=0.12)  # destabilises the attitude loops
     out = tmp_path / "report"
@@ -125,6 +129,7 @@ def test_missing_plan_exits_2(tmp_path, capsys):
     assert "file not found" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_plan_text_is_escaped_in_html(model_copy, tmp_path):
     plan = _plan_copy(
         model_copy, tmp_path, lambda p: p.update(description="<script>alert(1)</script> & co")

@@ -150,6 +150,7 @@ def test_a_steady_wind_equals_the_same_air_relative_motion(reference_aircraft):
     np.testing.assert_allclose(ned_to_body(x[None], wind_ned[None])[0], body_from_ned @ wind_ned)
 
 
+@pytest.mark.slow
 def test_trim_holds_position_in_a_headwind(reference_aircraft):
     """Trimmed at 6 m/s airspeed, the aircraft holds its ground position in a 6 m/s headwind."""
     result = trim(reference_aircraft, TrimCondition(speed_m_s=6.0))
@@ -228,6 +229,7 @@ def test_excursions_and_control_margin_of_known_records():
     assert margin.min_floor_margin_pct[0] == pytest.approx(35.0)
 
 
+@pytest.mark.slow
 def test_turbulence_record_flown_by_the_reference_vehicle(reference_aircraft, hover):
     records = [
         turbulence_record(

@@ -105,6 +105,7 @@ def test_interference_changes_trim_throttle_like_the_founding_study(reference_ai
     assert np.all(thrust[[0, 1, 4, 5]] < 0) and np.all(thrust[[2, 3, 6, 7]] > 5.0)
 
 
+@pytest.mark.slow
 def test_level_turn_flies_the_analytic_circle(reference_aircraft):
     speed, turn_deg_s = 4.0, 10.0
     result = trim(reference_aircraft, TrimCondition(speed_m_s=speed, turn_rate_deg_s=turn_deg_s))
@@ -206,6 +207,7 @@ def test_batched_rk4_agrees_with_solve_ivp_on_a_doublet(model_copy):
         assert np.max(np.abs(rk4[:, index] - ref[:, index])) < 1e-4 * scale
 
 
+@pytest.mark.slow
 def test_batch_of_samples_with_different_mass(reference_aircraft):
     """One batched run equals separate runs of each sample's own vehicle."""
     from hqcert.dynamics.closed_loop import ClosedLoopVehicle

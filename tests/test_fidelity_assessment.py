@@ -120,6 +120,7 @@ def _reference_csv(tmp_path, aircraft, result, offset_s, q_shift_deg_s=0.0):
     return path
 
 
+@pytest.mark.slow
 def test_time_history_alignment_finds_the_offset_and_identical_data_pass(
     reference_aircraft, trims, tmp_path
 ):
@@ -133,6 +134,7 @@ def test_time_history_alignment_finds_the_offset_and_identical_data_pass(
     assert max(c.worst_ratio for c in card.checks) < 0.05
 
 
+@pytest.mark.slow
 def test_pitch_rate_shifted_beyond_its_band_fails_only_pitch_rate(
     reference_aircraft, trims, tmp_path
 ):

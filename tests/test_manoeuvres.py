@@ -38,6 +38,7 @@ def test_heave_fit_on_the_nonlinear_model_matches_the_linear_model(reference_air
     assert flown.r_squared > 0.97
 
 
+@pytest.mark.slow
 def test_small_pitch_quickness_matches_the_linear_step_response(reference_aircraft, hover):
     point, linear = hover
     study = manoeuvres.quickness_study(reference_aircraft, point, "pitch", (2.0,))

@@ -279,6 +279,7 @@ def test_escaped_condition_names(monkeypatch):
     assert "mc-metrics-script-alert-x-script-co-seed7.csv" in results.uncertainty.csv_files()
 
 
+@pytest.mark.slow
 def test_two_renders_are_byte_identical(mc_html, monkeypatch):
     monkeypatch.setenv("SOURCE_DATE_EPOCH", EPOCH)
     assert render_html(monte_carlo_results()) == mc_html  # results built and drawn again

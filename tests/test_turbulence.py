@@ -96,6 +96,7 @@ def test_filters_reproduce_the_dryden_spectra_and_variances(intensity):
     assert f.variances()[2] == pytest.approx(i.sigma_w_m_s**2, rel=1e-9)
 
 
+@pytest.mark.slow
 def test_long_seeded_records_match_the_dryden_psd(intensity):
     f = turbulence_filter(intensity, transport_speed_m_s=SPEED, span_m=SPAN)
     dt = 0.05

@@ -249,6 +249,7 @@ def test_rank_correlations_find_the_driver():
 
 
 # ----------------------------------------------------------------------------- nonlinear batch
+@pytest.mark.slow
 def test_sampled_quickness_equals_the_study_of_each_perturbed_aircraft(aircraft):
     """Per-sample inertia and motor lag in one batch = separate runs of perturbed aircraft."""
     from hqcert.dynamics.trim import TrimCondition, trim
