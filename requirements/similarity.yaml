@@ -34,6 +34,10 @@ rules:
         The pilot: the criteria describe a pilot on board a full-size aircraft; pilot dynamics,
         cues and workload do not scale.
       - >-
+        Mass: at equal density the rule implies a full-scale mass N^3 times the model's (64 times
+        at N = 4); a full-size design of another mass or mass distribution is
+        not dynamically similar to the model.
+      - >-
         The atmospheric disturbances flown on the model (turbulence records, gusts) are not
         Froude-scaled: disturbance metrics are judged as computed.
 quantities:

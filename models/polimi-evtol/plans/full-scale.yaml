@@ -18,10 +18,8 @@ similarity:
   rule: froude
   length_scale: 4
   basis: >-
-    ratio of wing spans: a lift+cruise passenger eVTOL of the two-to-four-seat class with a wing
-    span of about 12 m, against the demonstrator's 3.0 m (Froude scaling at equal density then
-    implies a full-scale mass of 7.1 kg x 4^3 = 454 kg, lighter than that
-    class, so the mass distribution is not similar)
+    ratio of wing spans: a two-to-four-seat lift+cruise passenger eVTOL of about 12 m span
+    against the demonstrator's 3.0 m
 conditions:
   - {name: hover, speed_m_s: 0.0, phase: hover, envelope: NFE}
   - {name: 6 m/s, speed_m_s: 6.0, phase: low speed, envelope: NFE}

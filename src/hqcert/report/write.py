@@ -101,7 +101,8 @@ def _check_figures(check: CheckResult) -> dict:
     if check.analytic is not None:
         figures["bode"] = bode_svg(
             check.analytic,
-            f"{check.axis} attitude / pilot input, {check.condition}",
+            f"{check.axis} attitude / pilot input, {check.condition}"
+            + (" (as computed, model scale)" if check.similarity else ""),
             identified=check.identified,
         )
     samples = check.samples or {}
