@@ -255,3 +255,24 @@ def test_oscillation_region_reads_the_axis_mode_at_full_scale(tmp_path):
     }
     assert after["level"] == _judged_at(after)
     assert before["level"] == _judged_at({**before, "values_full_scale": before["values"]})
+
+
+def test_junit_message_of_a_scaled_check_judges_the_full_scale_values():
+    """T_hdot_eq = 3 s at model scale is 6 s at full scale (N = 4): beyond the Level 1 limit of
+    5 s, though the model-scale value alone would pass."""
+    import dataclasses
+
+    from hqcert.report.junit import check_failure_message
+    from report_results import _check
+
+    rule = froude(4.0)
+    values = {"t_hdot_eq_s": 3.0, "tau_hdot_eq_s": 0.12}
+    full = rule.full_scale(values)
+    check = _check("heave-hover", HEAVE, full, metric="heave", axis="heave")
+    check = dataclasses.replace(
+        check, values=values, values_full_scale=full, similarity=rule.note(values)
+    )
+    assert check.level == 2
+    _, message = check_failure_message(check)
+    assert "Froude similarity with N = 4: t_hdot_eq_s × 2, tau_hdot_eq_s × 2" in message
+    assert "t_hdot_eq_s = 6 s" in message and "t_hdot_eq_s = 3 s" in message

@@ -128,12 +128,15 @@ def check_failure_message(check) -> tuple[str, str]:
     parts = [head]
     if check.values:
         parts.append(_values_text(check.values))
+    judged = check.values_full_scale or check.values  # what the Level is of
+    if check.similarity and judged:
+        parts.append(f"{check.similarity}: {_values_text(judged)}")
     shortfall = None
     if check.chart is not None and check.points and check.level is not None:
         worst = _worst_point(check)
         shortfall = _chart_shortfall(check.chart, worst, check.required_level)
-    elif check.limits is not None and check.values:
-        shortfall = _limits_shortfall(check.limits, check.values, check.required_level)
+    elif check.limits is not None and judged:
+        shortfall = _limits_shortfall(check.limits, judged, check.required_level)
     if shortfall:
         parts.append(shortfall)
     if check.margin_pct is not None:
