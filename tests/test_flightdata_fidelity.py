@@ -279,3 +279,30 @@ def test_plan_time_history_log_maps_the_input_and_every_signal():
             input={"name": "d_lon", "amplitude_pct": 20.0},
             log={"signals": {"d_lon": "RCIN.C2:pwm_us", "q": "RATE.P:deg/s"}},
         )
+
+
+def test_report_shows_how_a_flight_reference_was_identified(
+    reference_aircraft, hover_roll, tmp_path
+):
+    """The HTML card of a log reference says where the reference came from; a card of a
+    reference file (an alignment without that origin) renders beside it."""
+    import dataclasses
+
+    from hqcert.report.write import render_html
+    from report_results import hand_built_results
+
+    result, response = hover_roll
+    flown = _flown(response, 0.0)
+    path = _logs(tmp_path, flown)[0]
+    entry = _entry(path, "ulog", flown[-1])
+    card = frequency_test(
+        entry, reference_aircraft, result, frequency_reference(entry, tmp_path), "m"
+    )
+    plain = dataclasses.replace(
+        card, id="from-a-table", alignment={"band_rad_s": [1.0, 2.0], "n_points": 3}
+    )
+    results = hand_built_results()
+    html = render_html(dataclasses.replace(results, fidelity=(card, plain)))
+    assert "Reference identified from 1 flight log record(s)" in html
+    assert "<code>manual_control_setpoint.roll:norm</code>" in html
+    assert html.count("Reference identified from") == 1
