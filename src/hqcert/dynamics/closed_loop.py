@@ -48,14 +48,12 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
     gets zero thrust and does not limit the others.
     """
     alloc = vehicle.allocation
-    low, high = vehicle.omega_limits_rad_s()
-    t_min = vehicle.thrust_constant_n_s2 * low**2
-    t_max = vehicle.thrust_constant_n_s2 * high**2
-    base = np.clip(virtual[:, :1] * alloc[:, 0], t_min, t_max)
+    t_min, t_max = vehicle.thrust_limits_n
+    base = np.minimum(np.maximum(virtual[:, :1] * alloc[:, 0], t_min), t_max)
     for part in (virtual[:, 1:3] @ alloc[:, 1:3].T, virtual[:, 3:4] * alloc[:, 3]):
         part = np.where(vehicle.rotor_stopped, 0.0, part)  # a motor that is off takes no share
         base = base + _largest_fit(base, part, t_min, t_max)[:, None] * part
-    return np.clip(base, t_min, t_max)
+    return np.minimum(np.maximum(base, t_min), t_max)
 
 
 def _largest_fit(base, part, low, high) -> np.ndarray:
@@ -169,10 +167,9 @@ class ClosedLoopVehicle:
         xk_dot = xk @ self._a_k.T + self._controller_inputs(u, w) @ self._b_k.T
         omega_cmd, push_cmd = self.actuator_commands(x, u, w)
         omega = xv[:, veh.rotor_slice]
-        omega_dot = np.clip(
-            (omega_cmd - omega) / veh.motor_time_constant_s,
-            -veh.omega_rate_max_rad_s2,
-            veh.omega_rate_max_rad_s2,
+        rate_max = veh.omega_rate_max_rad_s2
+        omega_dot = np.minimum(
+            np.maximum((omega_cmd - omega) / veh.motor_time_constant_s, -rate_max), rate_max
         )
         push_dot = (push_cmd - xv[:, veh.pusher_slice]) / veh.pusher_time_constant_s
         air = None if self.wind is None else self.wind.air_motion(t, xv)

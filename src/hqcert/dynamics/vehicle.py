@@ -24,6 +24,7 @@ from scipy.interpolate import RectBivariateSpline
 
 from hqcert.dynamics.atmosphere import GRAVITY_M_S2, density_kg_m3
 from hqcert.dynamics.mixer import allocation_matrix
+from hqcert.dynamics.tables import Bilinear, LinearRows
 from hqcert.errors import InputError
 from hqcert.model.load import Aircraft, Grid2D
 
@@ -73,6 +74,79 @@ class SurfaceData:
 
 
 @dataclass(frozen=True)
+class SurfaceSet:
+    """All aerodynamic surfaces as arrays over the surface axis (n_surf,), for one-pass loads.
+
+    Coefficients that only horizontal surfaces carry are zero on vertical ones; the dimensional
+    factors (area, chord, span) are folded in, so that the loads are these factors times the
+    density, a power of the local airspeed and the rate or sideslip (see
+    :func:`surface_loads`).
+
+    Attributes
+    ----------
+    position_m : (n_surf, 3) aerodynamic centres relative to the CG [m]
+    vertical : (n_surf,) True for fins
+    area_m2, incidence_rad : (n_surf,)
+    table : LinearRows
+        Per surface, versus local angle of attack [deg]: cl, cd and cm x chord [m] (zero on fins).
+    flap_effect : (n_surf, n_cs) angle-of-attack shift per flap deflection [rad/rad]
+    aileron_m3 : (n_surf, n_cs) S b Cl_delta / 2 [m^3/rad]
+    lift_q_m3, pitch_q_m4 : (n_surf,) S c CL_q / 4 [m^3/rad], S c^2 Cm_q / 4 [m^4/rad]
+    side_beta_m2 : (n_surf,) S CY_beta / 2 [m^2/rad]
+    roll_beta_m3, yaw_beta_m3 : (n_surf,) S b Cl_beta / 2, S b Cn_beta / 2 [m^3/rad]
+    roll_p_m4, yaw_r_m4 : (n_surf,) S b^2 Cl_p / 4, S b^2 Cn_r / 4 [m^4/rad]
+    """
+
+    position_m: np.ndarray
+    vertical: np.ndarray
+    area_m2: np.ndarray
+    incidence_rad: np.ndarray
+    table: LinearRows
+    flap_effect: np.ndarray
+    aileron_m3: np.ndarray
+    lift_q_m3: np.ndarray
+    pitch_q_m4: np.ndarray
+    side_beta_m2: np.ndarray
+    roll_beta_m3: np.ndarray
+    yaw_beta_m3: np.ndarray
+    roll_p_m4: np.ndarray
+    yaw_r_m4: np.ndarray
+
+
+def surface_set(surfaces: Sequence[SurfaceData]) -> SurfaceSet:
+    """The surfaces stacked along a surface axis (see :class:`SurfaceSet`)."""
+
+    def stack(name):
+        return np.array([getattr(s, name) for s in surfaces], dtype=float)
+
+    vertical = np.array([s.vertical for s in surfaces])
+    horizontal = (~vertical).astype(float)
+    area, chord, span = stack("area_m2"), stack("chord_m"), stack("span_m")
+    return SurfaceSet(
+        position_m=stack("position_m"),
+        vertical=vertical,
+        area_m2=area,
+        incidence_rad=stack("incidence_rad"),
+        table=LinearRows(
+            [s.alpha_deg for s in surfaces],
+            [
+                np.column_stack([s.cl, s.cd, s.cm * s.chord_m * h])
+                for s, h in zip(surfaces, horizontal, strict=True)
+            ],
+        ),
+        flap_effect=stack("flap_effect"),
+        aileron_m3=(0.5 * area * span * horizontal)[:, None] * stack("aileron_croll_per_rad"),
+        lift_q_m3=0.25 * area * chord * stack("cl_q_per_rad") * horizontal,
+        pitch_q_m4=0.25 * area * chord**2 * stack("cm_q_per_rad") * horizontal,
+        side_beta_m2=0.5 * area * stack("cy_beta_per_rad") * horizontal,
+        roll_beta_m3=0.5 * area * span * stack("croll_beta_per_rad") * horizontal,
+        yaw_beta_m3=0.5 * area * span * stack("cn_beta_per_rad") * horizontal,
+        roll_p_m4=0.25 * area * span**2 * stack("croll_p_per_rad") * horizontal,
+        yaw_r_m4=0.25 * area * span**2 * stack("cn_r_per_rad") * horizontal,
+    )
+
+
+@dataclass(frozen=True)
 class Vehicle:
     """Everything the equations of motion need, built once from an :class:`Aircraft`.
 
@@ -119,6 +193,49 @@ class Vehicle:
     def inverse_inertia(self) -> np.ndarray:
         """Inverse inertia tensors (n_s, 3, 3) [1/(kg m^2)]."""
         return np.linalg.inv(self.inertia_kg_m2)
+
+    @functools.cached_property
+    def surface_set(self) -> SurfaceSet | None:
+        """The surfaces as one :class:`SurfaceSet`; None without surfaces."""
+        return surface_set(self.surfaces) if self.surfaces else None
+
+    @functools.cached_property
+    def pusher_table(self) -> LinearRows:
+        """ct and cp of every pusher versus its advance ratio."""
+        return LinearRows(
+            [advance for advance, _, _ in self.pusher_tables],
+            [np.column_stack([ct, cp]) for _, ct, cp in self.pusher_tables],
+        )
+
+    @functools.cached_property
+    def _interference_groups(self) -> list[tuple[Bilinear, list[tuple[str, str]]]]:
+        """The interference tables merged by grid: one interpolant per distinct grid."""
+        groups: list[tuple[Bilinear, list[tuple[str, str]]]] = []
+        for key, (interp, columns) in self.interference.items():
+            names = [(key, c) for c in columns]
+            for k, (other, other_names) in enumerate(groups):
+                if np.array_equal(other.x, interp.x) and np.array_equal(other.y, interp.y):
+                    stacked = np.concatenate([other.values, interp.values], axis=-1)
+                    groups[k] = (Bilinear(other.x, other.y, stacked), other_names + names)
+                    break
+            else:
+                groups.append((interp, names))
+        return groups
+
+    def interference_columns(
+        self, alpha_deg: np.ndarray, speed_sq_m2_s2: np.ndarray
+    ) -> dict[tuple[str, str], np.ndarray]:
+        """Every interference column, keyed (table, column), at body α [deg] and V² [m²/s²]."""
+        out = {}
+        for interp, names in self._interference_groups:
+            out.update(zip(names, interp(alpha_deg, speed_sq_m2_s2).T, strict=True))
+        return out
+
+    @functools.cached_property
+    def thrust_limits_n(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lowest and highest thrust each lift rotor can be commanded to (n_r,) [N]."""
+        low, high = self.omega_limits_rad_s()
+        return self.thrust_constant_n_s2 * low**2, self.thrust_constant_n_s2 * high**2
 
     @property
     def n_rotors(self) -> int:
@@ -294,39 +411,6 @@ def _rotor_splines(grid: Grid2D):
     return splines, (grid.x[0], grid.x[-1]), (grid.y[0], grid.y[-1])
 
 
-class Bilinear:
-    """Bilinear interpolation of stacked columns on a rectangular grid, clipped at its edges.
-
-    Parameters
-    ----------
-    x, y : (nx,), (ny,)
-        Strictly increasing breakpoints.
-    values : (nx, ny, n_columns)
-    """
-
-    def __init__(self, x: np.ndarray, y: np.ndarray, values: np.ndarray):
-        self.x, self.y, self.values = x, y, values
-
-    @staticmethod
-    def _cell(breaks: np.ndarray, query: np.ndarray):
-        query = np.clip(query, breaks[0], breaks[-1])
-        i = np.clip(np.searchsorted(breaks, query) - 1, 0, breaks.size - 2)
-        return i, (query - breaks[i]) / (breaks[i + 1] - breaks[i])
-
-    def __call__(self, xq: np.ndarray, yq: np.ndarray) -> np.ndarray:
-        """Values at the query points, shape (n, n_columns)."""
-        i, tx = self._cell(self.x, xq)
-        j, ty = self._cell(self.y, yq)
-        v = self.values
-        tx, ty = tx[:, None], ty[:, None]
-        return (
-            (1 - tx) * (1 - ty) * v[i, j]
-            + tx * (1 - ty) * v[i + 1, j]
-            + (1 - tx) * ty * v[i, j + 1]
-            + tx * ty * v[i + 1, j + 1]
-        )
-
-
 def _grid_interpolator(grid: Grid2D):
     """Interference interpolant on (alpha_deg, airspeed squared) and its column names.
 
@@ -400,15 +484,22 @@ class Loads:
     airspeed_m_s: np.ndarray
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Cross product over the last axis (broadcasting), without ``np.cross``'s overhead."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+def _moment_of(position: np.ndarray, fx, fy, fz) -> tuple[np.ndarray, ...]:
+    """Components of ``sum_k r_k x f_k`` for points ``position`` (k, 3) and forces (n_s, k)."""
+    rx, ry, rz = position[:, 0], position[:, 1], position[:, 2]
+    return (
+        (ry * fz - rz * fy).sum(axis=1),
+        (rz * fx - rx * fz).sum(axis=1),
+        (rx * fy - ry * fx).sum(axis=1),
+    )
 
 
-def _clip_to(values: np.ndarray, bounds: tuple[float, float]) -> np.ndarray:
-    return np.clip(values, bounds[0], bounds[1])
+def _point_velocity(velocity: np.ndarray, rates: np.ndarray, position: np.ndarray):
+    """Components (n_s, k) of ``V + omega x r`` at points ``position`` (k, 3)."""
+    u, v, w = velocity[:, 0:1], velocity[:, 1:2], velocity[:, 2:3]
+    p, q, r = rates[:, 0:1], rates[:, 1:2], rates[:, 2:3]
+    rx, ry, rz = position[:, 0], position[:, 1], position[:, 2]
+    return u + q * rz - r * ry, v + r * rx - p * rz, w + p * ry - q * rx
 
 
 def rotor_loads(
@@ -433,76 +524,78 @@ def rotor_loads(
     delta_thrust_n : (n_s, n_r) or None
         Interference thrust changes.
     """
-    r = vehicle.rotor_position_m  # (n_r, 3)
-    hub = velocity[:, None, :] + _cross(rates[:, None, :], r[None])  # (n_s, n_r, 3)
-    tip = np.maximum(omega, 1e-6) * vehicle.rotor_radius_m  # ΩR
-    area = np.pi * vehicle.rotor_radius_m**2
+    position = vehicle.rotor_position_m  # (n_r, 3)
+    hx, hy, hz = _point_velocity(velocity, rates, position)  # hub velocities (n_s, n_r)
+    radius = vehicle.rotor_radius_m
+    tip = np.maximum(omega, 1e-6) * radius  # ΩR
     rho = vehicle.density_kg_m3
-    edge = np.hypot(hub[..., 0], hub[..., 1])
-    mu = edge / tip
-    lam = -hub[..., 2] / tip
-    scale = rho * area * tip**2  # ρ A (ΩR)^2
+    mu = np.hypot(hx, hy) / tip
+    lam = -hz / tip
+    scale = (rho * np.pi) * (radius * tip) ** 2  # ρ A (ΩR)^2
     thrust = np.empty_like(omega)
     torque = np.empty_like(omega)
     h_over_mu = np.empty_like(omega)
+    shape = (omega.shape[0], -1)
     for index, (splines, mu_b, lam_b) in vehicle.rotor_tables:
-        m = _clip_to(mu[:, index], mu_b).ravel()
-        lc = _clip_to(lam[:, index], lam_b).ravel()
-        shape = (omega.shape[0], index.size)
-        thrust[:, index] = splines["ct"].ev(m, lc).reshape(shape) * scale[:, index]
-        torque[:, index] = (
-            splines["cq"].ev(m, lc).reshape(shape) * scale[:, index] * vehicle.rotor_radius_m[index]
-        )
+        m = np.minimum(np.maximum(mu[:, index], mu_b[0]), mu_b[1]).ravel()
+        lc = np.minimum(np.maximum(lam[:, index], lam_b[0]), lam_b[1]).ravel()
+        thrust[:, index] = splines["ct"].ev(m, lc).reshape(shape)
+        torque[:, index] = splines["cq"].ev(m, lc).reshape(shape) * radius[index]
         # H-force per unit mu, continuous as mu -> 0 (ch vanishes with mu)
         m_eval = np.maximum(m, 1e-4)
-        h_over_mu[:, index] = (splines["ch"].ev(m_eval, lc) / m_eval).reshape(shape) * scale[
-            :, index
-        ]
+        h_over_mu[:, index] = (splines["ch"].ev(m_eval, lc) / m_eval).reshape(shape)
+    thrust *= scale
+    torque *= scale
+    h_over_tip = h_over_mu * scale / tip
     if delta_thrust_n is not None:
         thrust = thrust + delta_thrust_n
-    force = np.zeros_like(hub)
-    force[..., 0] = -h_over_mu * hub[..., 0] / tip
-    force[..., 1] = -h_over_mu * hub[..., 1] / tip
-    force[..., 2] = -thrust
+    fx, fy, fz = -h_over_tip * hx, -h_over_tip * hy, -thrust
     stopped = vehicle.rotor_stopped
     if stopped.any():
         # motor off: no thrust, torque or H-force, the drag of the parked rotor
-        drag = -0.5 * rho * np.linalg.norm(hub, axis=-1, keepdims=True) * hub
-        force = np.where(stopped[:, None], drag * vehicle.stopped_drag_area_m2, force)
+        drag = -0.5 * rho * np.sqrt(hx**2 + hy**2 + hz**2)
+        area = vehicle.stopped_drag_area_m2
+        fx = np.where(stopped, drag * hx * area[:, 0], fx)
+        fy = np.where(stopped, drag * hy * area[:, 1], fy)
+        fz = np.where(stopped, drag * hz * area[:, 2], fz)
         thrust = np.where(stopped, 0.0, thrust)
         torque = np.where(stopped, 0.0, torque)
-    moment = _cross(np.broadcast_to(r, force.shape), force)
-    reaction = torque + vehicle.rotor_polar_inertia_kg_m2 * omega_dot
-    moment[..., 2] -= vehicle.rotor_spin * reaction
-    spin_momentum = (vehicle.rotor_spin * vehicle.rotor_polar_inertia_kg_m2 * omega).sum(axis=1)
-    gyro = np.zeros_like(rates)
-    gyro[:, 2] = spin_momentum
+    mx, my, mz = _moment_of(position, fx, fy, fz)
+    spin, inertia = vehicle.rotor_spin, vehicle.rotor_polar_inertia_kg_m2
+    mz = mz - (spin * (torque + inertia * omega_dot)).sum(axis=1)
+    # gyroscopic moment -omega x (0, 0, H) of the spinning rotors
+    momentum = (spin * inertia * omega).sum(axis=1)
     body_rates = rates if inertial_rates is None else inertial_rates
-    return force.sum(axis=1), moment.sum(axis=1) - _cross(body_rates, gyro), thrust
+    force = np.column_stack([fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1)])
+    moment = np.column_stack(
+        [mx - body_rates[:, 1] * momentum, my + body_rates[:, 0] * momentum, mz]
+    )
+    return force, moment, thrust
 
 
 def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omega: np.ndarray):
     """Pusher thrust along +x and torque reaction about x; returns (force, moment, thrust)."""
     n_s = velocity.shape[0]
+    if not vehicle.n_pushers:
+        return np.zeros((n_s, 3)), np.zeros((n_s, 3)), np.zeros((n_s, 0))
+    position = vehicle.pusher_position_m
+    axial = _point_velocity(velocity, rates, position)[0]
+    rev_s = np.maximum(omega, 0.0) / (2 * np.pi)
+    d = vehicle.pusher_diameter_m
+    coefficients = vehicle.pusher_table(axial / np.maximum(rev_s * d, 1e-9))  # ct, cp
+    base = vehicle.density_kg_m3 * rev_s**2 * d**4
+    thrust = coefficients[..., 0] * base
+    torque = coefficients[..., 1] * base * d / (2 * np.pi)
+    moment = np.column_stack(
+        [
+            -(vehicle.pusher_spin * torque).sum(axis=1),
+            (position[:, 2] * thrust).sum(axis=1),
+            -(position[:, 1] * thrust).sum(axis=1),
+        ]
+    )
     force = np.zeros((n_s, 3))
-    moment = np.zeros((n_s, 3))
-    thrust_all = np.zeros((n_s, vehicle.n_pushers))
-    rho = vehicle.density_kg_m3
-    for i, (advance, ct, cp) in enumerate(vehicle.pusher_tables):
-        r = vehicle.pusher_position_m[i]
-        axial = velocity[:, 0] + _cross(rates, np.broadcast_to(r, rates.shape))[:, 0]
-        rev_s = np.maximum(omega[:, i], 0.0) / (2 * np.pi)
-        d = vehicle.pusher_diameter_m[i]
-        j = np.clip(axial / np.maximum(rev_s * d, 1e-9), advance[0], advance[-1])
-        thrust = np.interp(j, advance, ct) * rho * rev_s**2 * d**4
-        torque = np.interp(j, advance, cp) * rho * rev_s**2 * d**5 / (2 * np.pi)
-        f = np.zeros((n_s, 3))
-        f[:, 0] = thrust
-        force += f
-        moment += _cross(np.broadcast_to(r, f.shape), f)
-        moment[:, 0] -= vehicle.pusher_spin[i] * torque
-        thrust_all[:, i] = thrust
-    return force, moment, thrust_all
+    force[:, 0] = thrust.sum(axis=1)
+    return force, moment, thrust
 
 
 def surface_loads(
@@ -513,63 +606,54 @@ def surface_loads(
 ):
     """Aerodynamic loads of every surface from its coefficient table (and derivatives).
 
+    All surfaces are evaluated together (arrays over samples x surfaces, see
+    :class:`SurfaceSet`). A horizontal surface's angle of attack is that of the flow in the
+    x-z plane; a vertical surface (fin) takes the local sideslip as its angle of attack and its
+    lift is a side force. Rate and sideslip derivatives act on horizontal surfaces in
+    dimensional form (no division by the airspeed).
+
     ``deflection_rad`` (n_cs,) or (n_s, n_cs): control-surface deflections [rad]; default the
     vehicle's trim deflections.
     """
     deflection = vehicle.deflection_rad if deflection_rad is None else deflection_rad
     n_s = velocity.shape[0]
-    force = np.zeros((n_s, 3))
-    moment = np.zeros((n_s, 3))
+    s = vehicle.surface_set
+    if s is None:
+        return np.zeros((n_s, 3)), np.zeros((n_s, 3))
     rho = vehicle.density_kg_m3
-    for s in vehicle.surfaces:
-        local = velocity + _cross(rates, np.broadcast_to(s.position_m, rates.shape))
-        u, v, w = local[:, 0], local[:, 1], local[:, 2]
-        f = np.zeros((n_s, 3))
-        m = np.zeros((n_s, 3))
-        if s.vertical:
-            # the fin's angle of attack is the local sideslip; its lift is a side force
-            speed_sq = u**2 + v**2
-            angle = np.arctan2(v, u)
-            axes = (0, 1)
-        else:
-            speed_sq = u**2 + w**2
-            angle = np.arctan2(w, u)
-            axes = (0, 2)
-        qbar_s = 0.5 * rho * speed_sq * s.area_m2
-        shift = deflection @ s.flap_effect
-        local_deg = np.clip(
-            np.degrees(angle + s.incidence_rad + shift), s.alpha_deg[0], s.alpha_deg[-1]
-        )
-        lift = np.interp(local_deg, s.alpha_deg, s.cl) * qbar_s
-        drag = np.interp(local_deg, s.alpha_deg, s.cd) * qbar_s
-        pitching = np.interp(local_deg, s.alpha_deg, s.cm) * qbar_s * s.chord_m
-        if not s.vertical:
-            # rate terms in dimensional form, 1/4 rho V S c C_q q: no division by V
-            speed = np.sqrt(speed_sq)
-            lift = lift + 0.25 * rho * speed * s.area_m2 * s.chord_m * s.cl_q_per_rad * rates[:, 1]
-            pitching = pitching + (
-                0.25 * rho * speed * s.area_m2 * s.chord_m**2 * s.cm_q_per_rad * rates[:, 1]
-            )
-        ca, sa = np.cos(angle), np.sin(angle)
-        f[:, axes[0]] = -drag * ca + lift * sa
-        f[:, axes[1]] = -drag * sa - lift * ca
-        if not s.vertical:
-            m[:, 1] = pitching
-            # sideslip derivatives on sin(beta) (side force) and sin(beta) cos(beta) (moments):
-            # linear at small sideslip, bounded in sideways flight, no division by V
-            half_rho_s = 0.5 * rho * s.area_m2
-            side = half_rho_s * np.sqrt(speed_sq + v**2) * v  # q S sin(beta)
-            moment_base = half_rho_s * np.sqrt(speed_sq) * v  # q S sin(beta) cos(beta)
-            f[:, 1] += s.cy_beta_per_rad * side
-            m[:, 0] += s.croll_beta_per_rad * moment_base * s.span_m
-            m[:, 0] += qbar_s * s.span_m * (deflection @ s.aileron_croll_per_rad)
-            m[:, 2] += s.cn_beta_per_rad * moment_base * s.span_m
-            # roll and yaw damping, 1/4 rho V S b^2 C_p p (and C_r r): no division by V
-            rate_base = 0.25 * rho * speed * s.area_m2 * s.span_m**2
-            m[:, 0] += rate_base * s.croll_p_per_rad * rates[:, 0]
-            m[:, 2] += rate_base * s.cn_r_per_rad * rates[:, 2]
-        force += f
-        moment += m + _cross(np.broadcast_to(s.position_m, f.shape), f)
+    lu, lv, lw = _point_velocity(velocity, rates, s.position_m)  # (n_s, n_surf)
+    normal = np.where(s.vertical, lv, lw)
+    speed_sq = lu**2 + normal**2
+    speed = np.sqrt(speed_sq)
+    angle = np.arctan2(normal, lu)
+    qbar_s = (0.5 * rho * s.area_m2) * speed_sq
+    local_deg = np.degrees(angle + s.incidence_rad + deflection @ s.flap_effect.T)
+    coefficients = s.table(local_deg)  # cl, cd, cm x chord (zero on fins)
+    p, q, r = rates[:, 0:1], rates[:, 1:2], rates[:, 2:3]
+    rho_v = rho * speed
+    lift = coefficients[..., 0] * qbar_s + rho_v * s.lift_q_m3 * q
+    drag = coefficients[..., 1] * qbar_s
+    pitching = coefficients[..., 2] * qbar_s + rho_v * s.pitch_q_m4 * q
+    ca, sa = np.cos(angle), np.sin(angle)
+    fx = lift * sa - drag * ca
+    fn = -drag * sa - lift * ca
+    # sideslip derivatives on sin(beta) (side force) and sin(beta) cos(beta) (moments):
+    # linear at small sideslip, bounded in sideways flight
+    side = rho * np.sqrt(speed_sq + lv**2) * lv
+    moment_base = rho_v * lv
+    fy = np.where(s.vertical, fn, 0.0) + s.side_beta_m2 * side
+    fz = np.where(s.vertical, 0.0, fn)
+    mx = (
+        s.roll_beta_m3 * moment_base
+        + (rho * speed_sq) * (deflection @ s.aileron_m3.T)
+        + rho_v * s.roll_p_m4 * p
+    )
+    mz = s.yaw_beta_m3 * moment_base + rho_v * s.yaw_r_m4 * r
+    arm_x, arm_y, arm_z = _moment_of(s.position_m, fx, fy, fz)
+    force = np.column_stack([fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1)])
+    moment = np.column_stack(
+        [mx.sum(axis=1) + arm_x, pitching.sum(axis=1) + arm_y, mz.sum(axis=1) + arm_z]
+    )
     return force, moment
 
 
@@ -588,27 +672,20 @@ def interference_loads(vehicle: Vehicle, velocity: np.ndarray):
     delta_thrust = None
     if not vehicle.interference:
         return force, moment, delta_thrust
-    speed = np.hypot(velocity[:, 0], velocity[:, 2])  # freestream in the plane of symmetry
-    alpha = np.arctan2(velocity[:, 2], velocity[:, 0])
-    alpha_deg = np.degrees(alpha)
-
-    def lookup(key):
-        interp, columns = vehicle.interference[key]
-        return dict(zip(columns, interp(alpha_deg, speed**2).T, strict=True))
-
+    u, w = velocity[:, 0], velocity[:, 2]
+    alpha = np.arctan2(w, u)
+    value = vehicle.interference_columns(np.degrees(alpha), u**2 + w**2)
     lift = np.zeros(n_s)
     if "tail" in vehicle.interference:
-        tail = lookup("tail")
-        lift += tail["delta_lift_n"]
-        moment[:, 1] += tail["delta_moment_nm"]
+        lift += value[("tail", "delta_lift_n")]
+        moment[:, 1] += value[("tail", "delta_moment_nm")]
     if "wing" in vehicle.interference:
-        lift += lookup("wing")["delta_lift_n"]
+        lift += value[("wing", "delta_lift_n")]
     force[:, 0] = lift * np.sin(alpha)
     force[:, 2] = -lift * np.cos(alpha)
     if "rotors" in vehicle.interference:
-        rotors = lookup("rotors")
-        delta_thrust = np.stack(
-            [rotors[f"delta_thrust_{name}_n"] for name in vehicle.rotor_names], axis=1
+        delta_thrust = np.column_stack(
+            [value[("rotors", f"delta_thrust_{name}_n")] for name in vehicle.rotor_names]
         )
     return force, moment, delta_thrust
 
@@ -657,6 +734,13 @@ def total_loads(
 
 
 # ----------------------------------------------------------------------------- rigid body
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of (n_s, 3) rows, without ``np.cross``'s overhead."""
+    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
+    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
+    return np.column_stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def rigid_body_derivative(
     vehicle: Vehicle, x: np.ndarray, force: np.ndarray, moment: np.ndarray
 ) -> np.ndarray:
@@ -668,10 +752,9 @@ def rigid_body_derivative(
     sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
     spsi, cpsi = np.sin(psi), np.cos(psi)
     gravity = GRAVITY_M_S2 * np.stack([-sth, sphi * cth, cphi * cth], axis=1)
-    velocity = x[:, 0:3]
-    accel = force / vehicle.mass_kg[:, None] + gravity - _cross(rates, velocity)
-    h = np.einsum("nij,nj->ni", vehicle.inertia_kg_m2, rates)
-    rate_dot = np.einsum("nij,nj->ni", vehicle.inverse_inertia, moment - _cross(rates, h))
+    accel = force / vehicle.mass_kg[:, None] + gravity - _cross(rates, x[:, 0:3])
+    h = (vehicle.inertia_kg_m2 @ rates[:, :, None])[:, :, 0]
+    rate_dot = (vehicle.inverse_inertia @ (moment - _cross(rates, h))[:, :, None])[:, :, 0]
     phi_dot = p + (q * sphi + r * cphi) * sth / cth
     theta_dot = q * cphi - r * sphi
     psi_dot = (q * sphi + r * cphi) / cth
