@@ -263,6 +263,10 @@ class Vehicle:
 
     def omega_limits_rad_s(self) -> tuple[np.ndarray, np.ndarray]:
         """Lowest and highest rotor speed a motor can be commanded to (0 and 0 when off)."""
+        return self._omega_limits
+
+    @functools.cached_property
+    def _omega_limits(self) -> tuple[np.ndarray, np.ndarray]:
         stopped = self.rotor_stopped
         return (
             np.where(stopped, 0.0, self.omega_min_rad_s),
@@ -484,6 +488,14 @@ class Loads:
     airspeed_m_s: np.ndarray
 
 
+def _columns(*columns: np.ndarray) -> np.ndarray:
+    """Equal-length 1-D arrays side by side, (n_s, n_columns)."""
+    out = np.empty((columns[0].shape[0], len(columns)))
+    for k, column in enumerate(columns):
+        out[:, k] = column
+    return out
+
+
 def _moment_of(position: np.ndarray, fx, fy, fz) -> tuple[np.ndarray, ...]:
     """Components of ``sum_k r_k x f_k`` for points ``position`` (k, 3) and forces (n_s, k)."""
     rx, ry, rz = position[:, 0], position[:, 1], position[:, 2]
@@ -566,10 +578,8 @@ def rotor_loads(
     # gyroscopic moment -omega x (0, 0, H) of the spinning rotors
     momentum = (spin * inertia * omega).sum(axis=1)
     body_rates = rates if inertial_rates is None else inertial_rates
-    force = np.column_stack([fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1)])
-    moment = np.column_stack(
-        [mx - body_rates[:, 1] * momentum, my + body_rates[:, 0] * momentum, mz]
-    )
+    force = _columns(fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1))
+    moment = _columns(mx - body_rates[:, 1] * momentum, my + body_rates[:, 0] * momentum, mz)
     return force, moment, thrust
 
 
@@ -586,12 +596,10 @@ def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omeg
     base = vehicle.density_kg_m3 * rev_s**2 * d**4
     thrust = coefficients[..., 0] * base
     torque = coefficients[..., 1] * base * d / (2 * np.pi)
-    moment = np.column_stack(
-        [
-            -(vehicle.pusher_spin * torque).sum(axis=1),
-            (position[:, 2] * thrust).sum(axis=1),
-            -(position[:, 1] * thrust).sum(axis=1),
-        ]
+    moment = _columns(
+        -(vehicle.pusher_spin * torque).sum(axis=1),
+        (position[:, 2] * thrust).sum(axis=1),
+        -(position[:, 1] * thrust).sum(axis=1),
     )
     force = np.zeros((n_s, 3))
     force[:, 0] = thrust.sum(axis=1)
@@ -650,10 +658,8 @@ def surface_loads(
     )
     mz = s.yaw_beta_m3 * moment_base + rho_v * s.yaw_r_m4 * r
     arm_x, arm_y, arm_z = _moment_of(s.position_m, fx, fy, fz)
-    force = np.column_stack([fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1)])
-    moment = np.column_stack(
-        [mx.sum(axis=1) + arm_x, pitching.sum(axis=1) + arm_y, mz.sum(axis=1) + arm_z]
-    )
+    force = _columns(fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1))
+    moment = _columns(mx.sum(axis=1) + arm_x, pitching.sum(axis=1) + arm_y, mz.sum(axis=1) + arm_z)
     return force, moment
 
 
@@ -738,7 +744,7 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Cross product of (n_s, 3) rows, without ``np.cross``'s overhead."""
     a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
     b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
-    return np.column_stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+    return _columns(a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0)
 
 
 def rigid_body_derivative(
