@@ -115,3 +115,15 @@ def test_schema_error_names_field_path_and_line(tmp_path):
 def test_token_is_cut():
     assert token("x" * 500) == "'" + "x" * 38 + "…"
     assert token("short") == "'short'"
+
+
+@pytest.mark.parametrize("escape", ["\\x07", "\\x1b[2J", "\\0", "\\x85"])
+def test_control_characters_in_text_refused(tmp_path, escape):
+    message = _refused(tmp_path, f'checks:\n  - id: "pitch{escape}bw"\n')
+    assert "control character U+" in message and "line 2" in message
+
+
+def test_tabs_and_newlines_in_text_are_kept(tmp_path):
+    path = tmp_path / "ok.yaml"
+    path.write_text('notes: "a\\tb"\ndescription: |\n  two\n  lines\n')
+    assert read_yaml(path) == {"notes": "a\tb", "description": "two\nlines\n"}

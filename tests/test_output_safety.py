@@ -199,3 +199,9 @@ def test_plan_reference_outside_its_folders_refused_without_echo(tmp_path, capsy
     err = capsys.readouterr().err  # now read: refused for what it holds, not where it is
     assert "leaves the plan" not in err and f"{secret}: snapshots: Field required" in err
     assert "42" not in err
+
+
+def test_unwritable_output_folder_found_by_a_real_probe():
+    # /proc refuses new files even for root, whose permission bits allow everything
+    with pytest.raises(InputError, match="output folder is not writable"):
+        check_output_folder("/proc/hqcert-report")

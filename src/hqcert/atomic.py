@@ -219,8 +219,13 @@ def _check_creatable(folder: Path) -> None:
         existing = existing.parent
     if not existing.is_dir():
         raise InputError(f"cannot make the output folder: {existing} is a file", file=folder)
-    if not os.access(existing, os.W_OK | os.X_OK):
-        raise InputError("output folder is not writable", file=existing)
+    try:  # a real probe: permission bits say nothing for root or on read-only mounts
+        fd, probe = tempfile.mkstemp(prefix=".hqcert-probe-", dir=existing)
+    except OSError as exc:
+        reason = exc.strerror or type(exc).__name__
+        raise InputError(f"output folder is not writable ({reason})", file=existing) from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def _make_folder(folder: Path, outputs: _OutputSet | None) -> None:

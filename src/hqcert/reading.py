@@ -8,7 +8,9 @@ that also refuses
 - nesting deeper than :data:`MAX_YAML_DEPTH` levels (the parser would exhaust the stack),
 - aliases that expand to more than :data:`MAX_YAML_NODES` values (a small file of aliases can
   stand for millions of elements),
-- values that cannot be built (an integer of thousands of digits, an impossible date).
+- values that cannot be built (an integer of thousands of digits, an impossible date),
+- text with control characters (written as escapes such as ``"\x07"``; they would end up in
+  ids, file names and XML reports).
 
 File references inside input files (a plan's reference data, failure cases, uncertainty file)
 are resolved by :func:`confined_path`: relative to the file that names them, and refused when
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 import contextlib
 import os
+import re
 import stat
 from contextvars import ContextVar
 from pathlib import Path
@@ -202,6 +205,7 @@ def read_yaml(path: str | os.PathLike, what: str = "file") -> Any:
         if node is None:
             return None
         _check_expansion(node)
+        _check_text(node)
         data = loader.construct_document(node)
     except yaml.MarkedYAMLError as exc:
         raise _marked_error(exc, file) from None
@@ -317,6 +321,31 @@ def _check_expansion(root) -> None:
             continue
         stack.append((node, True))
         stack.extend((child, False) for child in children if id(child) not in sizes)
+
+
+_CONTROL = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+
+
+def _check_text(root) -> None:
+    """Refuse scalars holding control characters (tab, line feed and carriage return allowed)."""
+    visited: set[int] = set()
+    stack = [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in visited:
+            continue
+        visited.add(id(node))
+        if isinstance(node, yaml.ScalarNode):
+            found = _CONTROL.search(node.value)
+            if found:
+                raise _Refused(
+                    problem=f"control character {_code_point(found.group())} in a text value",
+                    problem_mark=node.start_mark,
+                )
+        elif isinstance(node, yaml.MappingNode):
+            stack.extend(n for pair in node.value for n in pair)
+        else:
+            stack.extend(node.value)
 
 
 def _lines(root) -> dict[tuple, int]:

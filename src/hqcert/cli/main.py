@@ -651,6 +651,10 @@ def _cmd_corridor(args) -> int:
     from hqcert.dynamics.corridor import edge_kind, transition_corridor
     from hqcert.model.load import load_model
 
+    if args.plot:
+        if Path(args.plot).suffix.lower() not in (".png", ".svg", ".pdf"):
+            raise InputError("--plot must end in .png, .svg or .pdf", file=args.plot)
+        check_output_file(args.plot)
     corridor = transition_corridor(load_model(args.model), args.speed_m_s)
     if args.plot:
         corridor.plot(args.plot)
