@@ -205,3 +205,24 @@ def test_unwritable_output_folder_found_by_a_real_probe():
     # /proc refuses new files even for root, whose permission bits allow everything
     with pytest.raises(InputError, match="output folder is not writable"):
         check_output_folder("/proc/hqcert-report")
+
+
+@pytest.mark.parametrize(
+    ("change", "field"),
+    [
+        ({"criteria": ["/etc/hostname"]}, "criteria.0"),
+        ({"tolerances": ["../../../../etc/hostname"]}, "tolerances.0"),
+        ({"uncertainty_file": "/etc/hostname"}, "uncertainty_file"),
+        (
+            {"failures": {"file": "/etc/hostname", "cases": [{"case": "x", "checks": []}]}},
+            "failures",
+        ),
+    ],
+)
+def test_every_plan_file_reference_is_confined_before_it_is_read(tmp_path, capsys, change, field):
+    plan = yaml.safe_load((Path(__file__).parent / "data" / "plan-fast.yaml").read_text())
+    plan["model"] = str(Path(__file__).resolve().parent.parent / "models" / "polimi-evtol")
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan | change))
+    assert main(["assess", str(tmp_path / "plan.yaml"), "-o", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert f"{field}" in err and "leaves the plan and model folders" in err, err

@@ -201,6 +201,7 @@ def run_assessment(
         plan, model_path = load_plan(plan_path)
     # the plan's relative paths start from the folder of this path
     plan_path = plan.folder / f"{plan.name}.yaml" if plan.file is None else Path(plan.file)
+    check_references(plan, Path(plan_path), model_path)  # before anything is read or computed
     options = options or RunOptions()
     log = options.log
     spec = apply_overrides(plan.uncertainty, samples, seed, batch_size)
@@ -224,7 +225,6 @@ def run_assessment(
             raise InputError(
                 f"fidelity test {entry.id} rests on {status} tolerances; strict runs refuse it"
             )
-    check_references(plan, Path(plan_path), model_path)  # before the analysis, not after it
     if aircraft is None:
         aircraft = load_model(model_path)
     inputs = _inputs(plan, plan_path, aircraft, library, tolerances)
@@ -444,8 +444,8 @@ def _not_computed(check, criterion: Criterion, why: str, similarity: Similarity)
 
 
 def check_references(plan: Plan, plan_path: Path, model: Path) -> None:
-    """Refuse a plan whose file references (reference data and flight logs, criteria files,
-    failures file) leave the plan's and model's folders.
+    """Refuse a plan whose file references (reference data and flight logs, uncertainty,
+    criteria, tolerance and MHQRM files, failures file) leave the plan's and model's folders.
 
     See :func:`hqcert.assess.plan.plan_reference` (``--allow-path`` adds folders).
     """
@@ -453,8 +453,17 @@ def check_references(plan: Plan, plan_path: Path, model: Path) -> None:
         plan_reference(plan_path, model, entry.reference, f"fidelity.{i}.reference")
         for j, record in enumerate(entry.log.records if entry.log is not None else ()):
             plan_reference(plan_path, model, record, f"fidelity.{i}.log.records.{j}")
-    for i, criteria_file in enumerate(plan.criteria):
-        plan_reference(plan_path, model, criteria_file, f"criteria.{i}")
+    named = [
+        ("uncertainty_file", [plan.uncertainty_file] if plan.uncertainty_file else []),
+        ("criteria", plan.criteria),
+        ("tolerances", plan.tolerances),
+        ("mhqrm.table_files", plan.mhqrm.table_files if plan.mhqrm is not None else []),
+    ]
+    for field, files in named:
+        for i, name in enumerate(files):
+            plan_reference(
+                plan_path, model, name, field if field == "uncertainty_file" else f"{field}.{i}"
+            )
     if plan.failures is not None:
         plan_reference(plan_path, model, plan.failures.file, "failures.file")
 
