@@ -499,3 +499,24 @@ def test_student_t_interval_of_a_difference_uses_welch_dof():
     assert offset.dof == pytest.approx(dof)
     half = stats.t.ppf(0.975, dof) * np.sqrt(v1 + v0)
     assert offset.ci_high - offset.value == pytest.approx(half)
+
+
+def test_exactly_constant_loads_are_converged_and_give_the_exact_derivatives():
+    # no noise, no harmonics: every channel is constant over each run (a clean synthetic case)
+    from hqcert.aerodata.steady import integrated_correlation_time
+
+    assert integrated_correlation_time(np.full(500, 0.84096923514)) == 1.0
+    points = []
+    for i, alpha in enumerate((-4, 0, 4, 8)):
+        run = steady_run(alpha_deg=alpha, component="wing")
+        h = history(run, i, duration_s=2.0, disturbances=Disturbances())
+        points.append(steady_loads(h, run))
+    assert all(p.converged for p in points)
+    result = static_derivatives(points)
+    truth = SyntheticAero()
+    assert result.derivatives["cl_alpha_per_rad"].value_per_rad == pytest.approx(
+        truth.cl_alpha_per_rad, rel=1e-9
+    )
+    assert result.derivatives["cm_alpha_per_rad"].value_per_rad == pytest.approx(
+        truth.cm_alpha_per_rad, rel=1e-9
+    )

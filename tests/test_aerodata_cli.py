@@ -189,3 +189,16 @@ def test_bad_input_exits_2_with_a_message(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "a.dat" in err and "line 3 has 5 columns" in err and "Traceback" not in err
     assert main(["derivatives", "dynamic", str(tmp_path / "missing")]) == 2
+
+
+def test_a_folder_of_symlinked_load_files_is_read(static_case, tmp_path, capsys):
+    import os
+
+    linked = tmp_path / "linked"
+    linked.mkdir()
+    for file in static_case.iterdir():
+        os.symlink(file, linked / file.name)
+    assert main(["derivatives", "static", str(linked), "--json"]) == 0
+    direct = capsys.readouterr().out
+    assert main(["derivatives", "static", str(static_case), "--json"]) == 0
+    assert json.loads(direct)["results"] == json.loads(capsys.readouterr().out)["results"]

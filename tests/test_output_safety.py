@@ -226,3 +226,17 @@ def test_every_plan_file_reference_is_confined_before_it_is_read(tmp_path, capsy
     assert main(["assess", str(tmp_path / "plan.yaml"), "-o", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert f"{field}" in err and "leaves the plan and model folders" in err, err
+
+
+def test_mathtext_in_a_name_from_data_is_drawn_as_text():
+    from matplotlib.figure import Figure
+
+    from hqcert.report.figures import _svg
+
+    fig = Figure()
+    ax = fig.subplots()
+    ax.set_title("check $\\foo{$ at hover")  # mathtext would refuse this (unknown symbol)
+    ax.plot([0, 1], [0, 1], label="$\\bar{$")
+    ax.legend()
+    svg = _svg(fig)
+    assert "check $\\foo{$ at hover" in svg and "$\\bar{$" in svg

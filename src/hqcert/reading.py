@@ -38,7 +38,7 @@ import yaml
 from hqcert.atomic import note_input
 from hqcert.errors import InputError, clip, token
 
-MAX_INPUT_BYTES = 256 * 1024**2
+MAX_INPUT_BYTES = 1024**3
 """Largest input file read [bytes] (load histories and flight logs included)."""
 
 MAX_YAML_BYTES = 16 * 1024**2

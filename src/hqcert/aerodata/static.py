@@ -190,9 +190,16 @@ class StaticDerivatives:
 
 # ----------------------------------------------------------------------------- fitting
 def _wls(x: np.ndarray, y: np.ndarray, sigma: np.ndarray, degree: int):
-    """Weighted polynomial fit; returns coefficients, scaled covariance, scaled flag, χ²."""
+    """Weighted polynomial fit; returns coefficients, scaled covariance, scaled flag, χ².
+
+    Points without scatter (``sigma`` 0: an exactly constant load) cannot set a weight of
+    their own: they take the smallest positive ``sigma`` of the fit, and when no point has
+    one the fit is unweighted and its covariance comes from the residuals alone.
+    """
     design = np.vander(x, degree + 1, increasing=True)
-    w = 1.0 / np.maximum(sigma, 1e-300) ** 2
+    positive = sigma[sigma > 0.0]
+    exact = positive.size == 0
+    w = 1.0 / np.maximum(sigma, 1.0 if exact else positive.min()) ** 2
     normal = design.T @ (design * w[:, None])
     cov = np.linalg.pinv(normal)
     coef = cov @ (design.T @ (w * y))
@@ -200,7 +207,7 @@ def _wls(x: np.ndarray, y: np.ndarray, sigma: np.ndarray, degree: int):
     chi2 = float(np.sum(w * residual**2))
     dof = x.size - (degree + 1)
     scale = chi2 / dof if dof > 0 else 1.0
-    scaled = dof > 0 and scale > 1.0
+    scaled = dof > 0 and (scale > 1.0 or exact)
     return coef, cov * (scale if scaled else 1.0), scaled, chi2
 
 

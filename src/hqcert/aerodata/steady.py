@@ -127,8 +127,11 @@ def mser_truncation(x: np.ndarray, batch: int = 5, max_fraction: float = 0.5) ->
 
 def integrated_correlation_time(x: np.ndarray) -> float:
     """Integrated autocorrelation time τ [samples] by Geyer's initial positive sequence
-    (τ = 1 for uncorrelated samples; effective sample size n/τ)."""
-    x = np.asarray(x, dtype=float) - np.mean(x)
+    (τ = 1 for uncorrelated samples and for a constant signal; effective sample size n/τ)."""
+    x = np.asarray(x, dtype=float)
+    if x.size == 0 or np.ptp(x) == 0.0:
+        return 1.0  # x - mean(x) of a constant is a rounding offset, not a correlated signal
+    x = x - np.mean(x)
     n = x.size
     variance = float(np.dot(x, x) / n)
     if n < 4 or variance <= 0.0:

@@ -107,7 +107,12 @@ def _collect(args) -> list[tuple[Path, object]]:
     for p in paths:
         if p.is_dir():
             folder = p.resolve()
-            inside = [(f, r) for f, r in runs.items() if f != Path("") and f.parent == folder]
+            linked = {(p / child.name).resolve() for child in p.iterdir()}  # symlinks followed
+            inside = [
+                (f, r)
+                for f, r in runs.items()
+                if f != Path("") and (f.parent == folder or f in linked)
+            ]
             if not inside:
                 raise InputError(f"the run set lists no file in {p}", file=run_file)
             for f, r in sorted(inside):

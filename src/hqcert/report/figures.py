@@ -6,6 +6,7 @@ import io
 from collections.abc import Sequence
 
 import matplotlib
+import matplotlib.text
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
@@ -24,6 +25,9 @@ _RC = {
 
 
 def _svg(fig: Figure) -> str:
+    """The figure as inline SVG; its texts are shown literally (names from data may hold ``$``)."""
+    for text in fig.findobj(matplotlib.text.Text):
+        text.set_parse_math(False)  # no mathtext: '$\\foo{$' in a name is text, not an error
     buffer = io.StringIO()
     with matplotlib.rc_context(_RC):
         fig.savefig(buffer, format="svg", metadata={"Date": None}, bbox_inches="tight")
