@@ -1,6 +1,7 @@
 """Fidelity test cards on the reference vehicle: the founding study's interference question."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -230,3 +231,15 @@ def test_fidelity_cli_on_one_data_file(capsys):
         "throttle_R4R",
     ]
     assert main([*args, "--interference", "on"]) == 0
+
+
+def test_a_snapshot_unit_of_the_wrong_kind_is_bad_input_not_a_failed_check(tmp_path, capsys):
+    from hqcert.cli.main import main
+
+    source = Path(__file__).resolve().parent.parent / "models/polimi-evtol/reference/trim-6ms.yaml"
+    text = source.read_text().replace("throttle_R1L: '%'", "throttle_R1L: deg", 1)
+    (tmp_path / "trim.yaml").write_text(text)
+    argv = ["fidelity", str(tmp_path / "trim.yaml"), "--test", "2.b.1", "--speed-m-s", "6"]
+    assert main(argv) == 2  # a throttle in degrees: not a fidelity failure (exit 1)
+    err = capsys.readouterr().err
+    assert "snapshots.0.units.throttle_R1L: unit 'deg' is not a unit of" in err

@@ -218,6 +218,14 @@ def snapshot_test(
     checks = []
     for name, reference_value in snapshot.values.items():
         quantity, unit = _quantity_of(name)
+        info = snapshot.info[name]
+        if info.unit != unit:  # e.g. a throttle given in deg: a unit of another kind
+            raise InputError(
+                f"unit {info.source_unit!r} is not a unit of {quantity} (expected a unit of "
+                f"{unit!r})",
+                file=reference_path,
+                field=f"snapshots.{snapshot.index}.units.{info.data_name}",
+            )
         check = test.check(quantity)
         scale, shown = (np.degrees(1.0), "deg") if unit == "rad" else (1.0, unit)
         model_value, ref_value = scale * model[name], scale * reference_value  # check's unit
