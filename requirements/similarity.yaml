@@ -42,6 +42,9 @@ rules:
         Froude-scaled: disturbance metrics are judged as computed.
 quantities:
   omega_bw_rad_s: {time: -1}
+  omega_bw_phase_rad_s: {time: -1}
+  omega_bw_gain_rad_s: {time: -1}
+  omega_180_rad_s: {time: -1}
   tau_p_s: {time: 1}
   quickness_per_s: {time: -1}
   attitude_change_min_deg: {}
@@ -52,11 +55,15 @@ quantities:
   sigma_rad_s: {time: -1}
   omega_d_rad_s: {time: -1}
   t_double_s: {time: 1}
+  t_half_s: {time: 1}
+  period_s: {time: 1}
   tau_r_s: {time: 1}
   t_hdot_eq_s: {time: 1}
   tau_hdot_eq_s: {time: 1}
   hdot_m_s: {length: 1, time: -1}
   off_axis_attitude_ratio: {}
   attitude_rms_deg: {}
+  drb_rad_s: {time: -1}
+  drp_db: {}
   saturated_fraction: {}
   peak_attitude_change_deg: {}

@@ -41,6 +41,9 @@ def test_factors_are_the_closed_form(n):
         "t_hdot_eq_s": root,
         "tau_hdot_eq_s": root,
         "hdot_m_s": root,  # a speed
+        "omega_180_rad_s": 1 / root,
+        "t_half_s": root,
+        "drb_rad_s": 1 / root,  # disturbance-rejection bandwidth
         "zeta": 1.0,
         "attitude_change_min_deg": 1.0,
         "off_axis_attitude_ratio": 1.0,
