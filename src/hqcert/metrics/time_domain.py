@@ -311,10 +311,7 @@ def heave_fit(
             raise InputError("step amplitude must be nonzero", field="step_amplitude")
     if stop - first < _MIN_FIT_POINTS:
         return undefined(
-            f"only {stop - first} samples in the fit window, at least {_MIN_FIT_POINTS} needed",
-            t0,
-            amplitude,
-            trim,
+            f"{R.REASONS[R.HEAVE_FEW_POINTS]} ({stop - first} samples)", t0, amplitude, trim
         )
 
     time = t[first:stop] - t0
@@ -324,8 +321,8 @@ def heave_fit(
     noise = _NOISE_FACTOR * float(np.std(h_dot[before]))
     if abs(level) <= noise or _negligible(abs(level), h_dot):
         return undefined(
-            f"vertical rate does not move from trim {trim:.6g} m/s after the step (change "
-            f"{level:.3g} m/s at the window end, noise threshold {noise:.3g} m/s)",
+            f"{R.REASONS[R.HEAVE_NO_MOVE]} (trim {trim:.6g} m/s, change {level:.3g} m/s at the "
+            f"window end, noise threshold {noise:.3g} m/s)",
             t0,
             amplitude,
             trim,
