@@ -184,3 +184,22 @@ def test_dynamic_input_errors():
     with pytest.raises(InputError, match="run description says"):
         oscillation_data(history(run, 0), wrong)
     assert NOISY.spikes == 3  # the noisy cases above carry spikes, which are excluded
+
+
+def test_lag_fit_near_zero_lag_has_an_honest_rate_interval():
+    # quasi-steady data: the fitted lag sits on its bound 0, where the lag and the rate
+    # derivative are collinear; the profile-likelihood interval still covers the truth and is
+    # not narrower than the pooled estimate of the same data (it was 29x narrower)
+    runs = [pitch_run(frequency_hz=f) for f in (0.5, 1.0, 2.0)]
+    runs.append(pitch_run(frequency_hz=1.0, amplitude_deg=1.0))
+    study = frequency_study(
+        [dynamic_derivatives(history(r, 70 + i), r) for i, r in enumerate(runs)]
+    )
+    for c, truth in (("cl", 3.5), ("cm", -4.0)):
+        fit = study.lag_fits[c]
+        pooled = study.derivatives[f"regression:{c}_q_per_rad"].recommended
+        rate = fit.rate_derivative
+        assert fit.tau.ci_low == 0.0 and fit.tau.value < 0.1
+        assert rate.covers(truth), (c, rate.ci_low, rate.ci_high)
+        assert rate.ci_high - rate.ci_low >= pooled.ci_high - pooled.ci_low
+        assert "profile-likelihood" in rate.method

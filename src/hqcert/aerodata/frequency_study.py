@@ -3,6 +3,7 @@ first-order lag model."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass
 
@@ -299,6 +300,13 @@ def fit_lag_model(
     jac = best.jac
     cov = np.linalg.pinv(jac.T @ jac) * max(1.0, chi2 / dof)
     std = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    # the rate derivative and the lag: profile-likelihood intervals (a lag near zero makes the
+    # two collinear, and the linearised covariance then claims a far too narrow interval)
+    threshold = float(stats.chi2.ppf(confidence, 1)) * max(1.0, chi2 / dof)
+    profiled = {
+        i: _profile_interval(residual, best.x, i, chi2, threshold, std[i], 0.0 if i == 2 else None)
+        for i in (1, 2)
+    }
     slope, rate, tau = (float(v) for v in best.x)
     method = "first-order lag fit across reduced frequencies"
     chord, speed = pitch[0].chord_m, pitch[0].speed_m_s
@@ -309,18 +317,30 @@ def fit_lag_model(
         static_slope=derivative_estimate(
             a_name, slope, std[0], dof, confidence, method, note="quasi-steady static slope A"
         ),
-        rate_derivative=derivative_estimate(
-            r_name, rate, std[1], dof, confidence, method, note="rate derivative without the lag, B"
+        rate_derivative=_profiled(
+            derivative_estimate(
+                r_name,
+                rate,
+                std[1],
+                dof,
+                confidence,
+                method,
+                note="rate derivative without the lag, B",
+            ),
+            profiled[1],
         ),
-        tau=derivative_estimate(
-            "lag_tau",
-            tau,
-            std[2],
-            dof,
-            confidence,
-            method,
-            unit="-",
-            note="lag in half-chord travel times c/(2U)",
+        tau=_profiled(
+            derivative_estimate(
+                "lag_tau",
+                tau,
+                std[2],
+                dof,
+                confidence,
+                method,
+                unit="-",
+                note="lag in half-chord travel times c/(2U)",
+            ),
+            profiled[2],
         ),
         time_constant_s=tau * chord / (2.0 * speed),
         low_frequency_rate_derivative=rate - slope * tau,
@@ -330,6 +350,62 @@ def fit_lag_model(
         curve_k=tuple(float(v) for v in grid),
         curve_alpha=tuple(float(v) for v in slope * factor),
         curve_rate=tuple(float(v) for v in rate - slope * tau * factor),
+    )
+
+
+def _profile_interval(residual, best, index, chi2_min, threshold, std, lower):
+    """Where the profiled χ² of parameter ``index`` rises ``threshold`` above its minimum.
+
+    The other parameters are refitted at every trial value (bounded below by ``lower``, the
+    lag's 0); returns ``(low, high)``, ``low`` being ``lower`` when the bound is reached first.
+    """
+    others = [i for i in range(best.size) if i != index]
+    lows = [0.0 if i == 2 else -np.inf for i in others]
+
+    def excess(value: float) -> float:
+        def partial(free):
+            params = np.array(best, dtype=float)
+            params[others] = free
+            params[index] = value
+            return residual(params)
+
+        start = np.maximum(best[others], lows)
+        fit = optimize.least_squares(partial, start, bounds=(lows, np.inf), x_scale="jac")
+        return float(2.0 * fit.cost) - chi2_min - threshold
+
+    ends = []
+    for direction in (-1.0, 1.0):
+        step = max(std, 1e-3 * abs(best[index]), 1e-9)
+        inside = float(best[index])
+        for _ in range(60):
+            trial = inside + direction * step
+            if lower is not None and trial <= lower:
+                trial = lower
+                if excess(trial) <= 0.0:
+                    ends.append(lower)
+                    break
+            if excess(trial) > 0.0:
+                ends.append(optimize.brentq(excess, *sorted((inside, trial)), xtol=1e-10 * step))
+                break
+            if trial == lower:
+                ends.append(lower)
+                break
+            inside, step = trial, 2.0 * step
+        else:
+            ends.append(direction * np.inf)
+    return ends[0], ends[1]
+
+
+def _profiled(estimate, interval):
+    """``estimate`` with its interval from the likelihood profile (its std the half-width)."""
+    low, high = interval
+    half = float(stats.t.ppf(0.5 + 0.5 * estimate.confidence, max(estimate.dof, 1)))
+    return dataclasses.replace(
+        estimate,
+        ci_low=float(low),
+        ci_high=float(high),
+        std=float((high - low) / (2.0 * half)),
+        method=estimate.method + " (profile-likelihood interval)",
     )
 
 

@@ -310,7 +310,7 @@ def _run_dynamic(args) -> int:
             )
         )
     else:
-        _print_dynamic(results, separated, studies)
+        _print_dynamic(results, separated, studies, args.significance)
     rows = []
     for r in (*results, *separated):
         source = ",".join(Path(s).name for s in r.sources)
@@ -393,7 +393,7 @@ def _print_estimates(estimates) -> None:
         print(f"    {e.name:22s} {_fmt(e.value, 5):>9s} {interval}")
 
 
-def _print_dynamic(results, separated, studies) -> None:
+def _print_dynamic(results, separated, studies, significance: float) -> None:
     for r in results:
         print(
             f"{Path(r.sources[0]).name}: {r.motion} α0 = {r.alpha0_deg:g} deg, "
@@ -419,6 +419,12 @@ def _print_dynamic(results, separated, studies) -> None:
                 f"{fit.rate_derivative.value:.4g} [{fit.rate_derivative.ci_low:.4g}, "
                 f"{fit.rate_derivative.ci_high:.4g}], fit p = {fit.p_value:.2g}"
             )
+            if fit.p_value < significance:
+                print(
+                    f"  WARNING lag model {c}: rejected by its own χ² test (p = "
+                    f"{fit.p_value:.2g} < {significance:g}); the lag does not explain the "
+                    "frequency dependence and its parameters are not estimates"
+                )
         print(f"  verdict: {s.verdict.split(':')[0]}")
 
 
