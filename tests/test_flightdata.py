@@ -371,3 +371,23 @@ def test_several_outputs_give_a_simo_result(roll_record, tmp_path, capsys):
     assert np.allclose(written["gain_db"], second["gain_db"], rtol=1e-8)
     assert main([*argv, "--csv", str(tmp_path / "one.csv")]) == 2
     assert "must contain {output}" in capsys.readouterr().err
+
+
+def test_ulog_attitude_angles_from_the_quaternion(tmp_path):
+    """vehicle_attitude.roll/pitch/yaw derived from q: the Z-Y-X angles a quaternion was built
+    from (scipy's rotation as the second method), yaw continuous through ±180 deg."""
+    from scipy.spatial.transform import Rotation
+
+    t = np.arange(0.0, 4.0, 0.01)
+    angles = np.column_stack([0.3 * np.sin(2 * t), 0.2 * np.cos(3 * t), 2.5 + 0.5 * t])  # rad
+    xyzw = Rotation.from_euler("ZYX", angles[:, ::-1]).as_quat()
+    rows = {"timestamp": microseconds(t)} | {f"q[{i}]": xyzw[:, (3, 0, 1, 2)[i]] for i in range(4)}
+    path = write_ulog(
+        tmp_path / "att.ulg",
+        {"vehicle_attitude": ([("float", f"q[{i}]") for i in range(4)], rows)},
+    )
+    names = [f"vehicle_attitude.{a}:rad" for a in ("roll", "pitch", "yaw")]
+    record = load_record(path, names, trim="none")
+    for k, name in enumerate(names):
+        got = record.signals[parse_signal(name).name]
+        assert np.max(np.abs(got - angles[:, k])) < 1e-6  # float32 quaternion

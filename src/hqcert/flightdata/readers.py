@@ -6,7 +6,9 @@ converted to SI; the samples are not resampled (see :mod:`hqcert.flightdata.resa
 * CSV (``.csv``): read by :func:`hqcert.fidelity.reference_data.load_reference` (a ``time_s``
   column, units in the header as ``name [unit]`` or in a ``<file>.yaml`` sidecar).
 * PX4 ULog (``.ulg``): read with pyulog. A signal is ``topic.field`` of the first instance
-  (``multi_id`` 0) of the topic; time is the message ``timestamp`` [µs] on the log's clock.
+  (``multi_id`` 0) of the topic; time is the message ``timestamp`` [µs] on the log's clock. A
+  topic with a quaternion ``q[0..3]`` (``vehicle_attitude``) also has the derived fields
+  ``roll``, ``pitch`` and ``yaw`` [rad]: its Z-Y-X Euler angles, unwrapped.
 * ArduPilot DataFlash (``.bin``): read with pymavlink's ``DFReader_binary``. A signal is
   ``MSG.Field``; time is the message's ``TimeUS`` field [µs] (the reader's message time when
   the message has no ``TimeUS``).
@@ -30,6 +32,8 @@ from hqcert.flightdata.signals import SignalSpec
 from hqcert.reading import input_file
 
 FORMATS = {".csv": "csv", ".ulg": "ulog", ".bin": "dataflash"}
+#: derived ULog fields of a topic with a quaternion q[0..3] (e.g. vehicle_attitude.roll) [rad]
+EULER_FIELDS = ("roll", "pitch", "yaw")
 _US = 1e-6
 
 
@@ -177,10 +181,25 @@ def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarra
     columns = {}
     for spec in specs:
         dataset = datasets.get(spec.group)
-        fields = None if dataset is None else [k for k in dataset.data if k != "timestamp"]
+        data = None if dataset is None else {**dataset.data, **_euler_angles(dataset.data)}
+        fields = None if data is None else [k for k in data if k != "timestamp"]
         _check_named(file, spec, "topic", fields, lambda: _ulog_topics(file))
-        columns[spec.name] = (_US * dataset.data["timestamp"], dataset.data[spec.field])
+        columns[spec.name] = (_US * data["timestamp"], data[spec.field])
     return columns
+
+
+def _euler_angles(data: dict) -> dict[str, np.ndarray]:
+    """Derived fields ``roll``, ``pitch``, ``yaw`` [rad] of a topic with a quaternion
+    ``q[0..3]`` (Hamilton, scalar first, rotating the body frame into the reference frame, as
+    PX4's ``vehicle_attitude.q``): the Z-Y-X Euler angles, each unwrapped to be continuous."""
+    keys = [f"q[{i}]" for i in range(4)]
+    if not all(k in data for k in keys) or any(k in data for k in EULER_FIELDS):
+        return {}
+    w, x, y, z = (np.asarray(data[k], dtype=float) for k in keys)
+    roll = np.arctan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2.0 * (w * y - z * x), -1.0, 1.0))
+    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return {name: np.unwrap(a) for name, a in zip(EULER_FIELDS, (roll, pitch, yaw), strict=True)}
 
 
 def _read_dataflash(
