@@ -46,9 +46,12 @@ def test_ctrl_c_is_130_with_one_line(monkeypatch, capsys):
 
 def test_ctrl_c_names_the_resume_folder():
     class Args:
+        command = "assess"
         resume = "runs/batches"
 
     assert "rerun with --resume runs/batches to continue" in cli._interrupted_line(Args())
+    Args.resume = None
+    assert "with --resume FOLDER a rerun continues" in cli._interrupted_line(Args())
 
 
 def test_unwritable_file_is_bad_input(monkeypatch, capsys):
@@ -117,3 +120,29 @@ def test_interrupt_and_termination_in_a_real_process(signum):
     _, err = process.communicate(timeout=60)
     assert process.returncode == 130
     assert err == "hqcert: interrupted; no output written\n"
+
+
+@pytest.mark.slow
+def test_ctrl_c_during_an_assessment_leaves_no_outputs(tmp_path):
+    from pathlib import Path
+
+    plan = Path(__file__).parent / "data" / "plan-fast.yaml"
+    out = tmp_path / "report"
+    env = {k: v for k, v in os.environ.items() if k != "SOURCE_DATE_EPOCH"}
+    process = subprocess.Popen(
+        [sys.executable, "-m", "hqcert.cli.main", "assess", str(plan), "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+    )
+    for line in process.stderr:  # the run says each stage on stderr
+        if "trim and linearise" in line:
+            break
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 130
+    assert "Traceback" not in err and err.strip().splitlines()[-1].startswith(
+        "hqcert: interrupted; no output written"
+    )
+    assert not out.exists()

@@ -330,6 +330,11 @@ def _interrupted_line(args) -> str:
             f"interrupted; no report written; the finished Monte Carlo batches are kept: "
             f"rerun with --resume {store} to continue"
         )
+    if getattr(args, "command", None) == "assess":
+        return (
+            "interrupted; no output written (with --resume FOLDER a rerun continues from the "
+            "finished Monte Carlo batches)"
+        )
     return "interrupted; no output written"
 
 
