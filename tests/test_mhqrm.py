@@ -343,7 +343,8 @@ def test_joint_and_marginal_evidence_counts_the_joint_samples(sourced_matrix):
     assert (cell.n_meet, cell.n_samples) == (7, 8)  # never "7/?"
     assert cell.p_meet == pytest.approx(1 - (1 / 8 + 0.5))  # Bonferroni of 7/8 and 0.5
     assert cell.evidence_text == (
-        "P = 0.375 (7 of 8 samples meet SAT on the sampled criteria, combined with the others)"
+        "P = 0.375 (7 of 8 samples meet SAT on the sampled criteria; with 1 other criterion, "
+        "the lowest b at P = 0.500)"
     )
 
 

@@ -135,8 +135,14 @@ class CellResult:
         if self.n_meet is None or self.n_samples is None:
             return text
         counted = f"{self.n_meet} of {self.n_samples} samples meet {self.required.rating}"
-        if self.n_samples and abs(self.n_meet / self.n_samples - self.p_meet) > 1e-12:
-            counted += " on the sampled criteria, combined with the others"
+        others = [c for c in self.criteria if c.basis != "samples" and c.p_meet is not None]
+        if others and abs(self.n_meet / self.n_samples - self.p_meet) > 1e-12:
+            lowest = min(others, key=lambda c: c.p_meet)
+            counted += (
+                f" on the sampled criteria; with {len(others)} other "
+                f"{'criterion' if len(others) == 1 else 'criteria'}, the lowest "
+                f"{lowest.criterion_id} at P = {format_number(lowest.p_meet)}"
+            )
         return f"{text} ({counted})"
 
     def to_dict(self) -> dict:
