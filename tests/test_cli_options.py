@@ -46,6 +46,14 @@ def test_option_outside_its_domain_is_one_line_exit_2(argv, expected, capsys):
     assert expected in err and err.count("\n") == 1 and "Traceback" not in err
 
 
+def test_improper_transfer_function_refused(capsys):
+    assert main(["bandwidth", "--num", "1 2 3", "--den", "1 1"]) == 2
+    assert "improper transfer function: --num of degree 2 over --den of degree 1" in (
+        capsys.readouterr().err
+    )
+    assert main(["bandwidth", "--num", "0 0 1", "--den", "1 1"]) == 0  # leading zeros ignored
+
+
 def test_band_order_checked_before_work(capsys):
     argv = ["bandwidth", "--num", "1", "--den", "1 1", "--band", "10", "1"]
     assert main(argv) == 2

@@ -511,6 +511,7 @@ def _cmd_modes(args) -> int:
 
 def _cmd_bandwidth(args) -> int:
     import control
+    import numpy as np
 
     from hqcert.axes import axis_of_channel, response_type
     from hqcert.metrics.analytic import closed_loop_bandwidth
@@ -535,6 +536,13 @@ def _cmd_bandwidth(args) -> int:
             raise InputError("give --num and --den (or a model file with --input/--output)")
         if not any(args.den):
             raise InputError("--den must have a non-zero coefficient")
+        num_degree = len(np.trim_zeros(np.asarray(args.num), "f")) - 1
+        den_degree = len(np.trim_zeros(np.asarray(args.den), "f")) - 1
+        if num_degree > den_degree:
+            raise InputError(
+                f"improper transfer function: --num of degree {num_degree} over --den of "
+                f"degree {den_degree}"
+            )
         response = control.tf(args.num, args.den)
         poles = control.poles(response)
     result = closed_loop_bandwidth(
