@@ -5,7 +5,8 @@ quickness batch) each flying a different pitch pulse, T seconds (default 4) at t
 of the assessment. The same case runs in a subprocess on the source tree of ``--baseline``
 (default ``220cbc6``, the loads evaluated surface by surface and rotor by rotor with small-array
 NumPy calls), extracted with ``git archive``; the script prints both throughputs, their ratio
-and the largest state difference between the two runs.
+and the largest state difference between the two runs. Times are the CPU time of the process
+(``time.process_time``), which a shared, loaded machine disturbs less than the wall clock.
 
 Run: ``python benchmarks/bench_simulate.py [--samples N] [--duration-s T] [--baseline REF]``.
 """
@@ -43,9 +44,9 @@ def run_case(samples: int, duration_s: float, states_path: str) -> dict:
     pulse = (t >= 1.0) & (t < 2.0)
     pilot[:, pulse, 0] = np.linspace(1.0, 8.0, samples)[:, None]
     simulate(aircraft, point, t[:3], pilot[:, :3], n_samples=samples)  # warm caches
-    start = time.perf_counter()
+    start = time.process_time()
     history = simulate(aircraft, point, t, pilot, n_samples=samples).history
-    seconds = time.perf_counter() - start
+    seconds = time.process_time() - start
     np.save(states_path, history.x)
     return {"seconds": seconds, "sample_steps_per_s": samples * (t.size - 1) / seconds}
 

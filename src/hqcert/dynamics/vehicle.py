@@ -85,6 +85,7 @@ class SurfaceSet:
     Attributes
     ----------
     position_m : (n_surf, 3) aerodynamic centres relative to the CG [m]
+    transfer : (6, n_surf, 3) their :func:`point_transfer`
     vertical : (n_surf,) True for fins
     area_m2, incidence_rad : (n_surf,)
     table : LinearRows
@@ -98,6 +99,7 @@ class SurfaceSet:
     """
 
     position_m: np.ndarray
+    transfer: np.ndarray
     vertical: np.ndarray
     area_m2: np.ndarray
     incidence_rad: np.ndarray
@@ -124,6 +126,7 @@ def surface_set(surfaces: Sequence[SurfaceData]) -> SurfaceSet:
     area, chord, span = stack("area_m2"), stack("chord_m"), stack("span_m")
     return SurfaceSet(
         position_m=stack("position_m"),
+        transfer=point_transfer(stack("position_m")),
         vertical=vertical,
         area_m2=area,
         incidence_rad=stack("incidence_rad"),
@@ -198,6 +201,16 @@ class Vehicle:
     def surface_set(self) -> SurfaceSet | None:
         """The surfaces as one :class:`SurfaceSet`; None without surfaces."""
         return surface_set(self.surfaces) if self.surfaces else None
+
+    @functools.cached_property
+    def rotor_transfer(self) -> np.ndarray:
+        """:func:`point_transfer` of the rotor hubs (6, n_r, 3)."""
+        return point_transfer(self.rotor_position_m)
+
+    @functools.cached_property
+    def pusher_transfer(self) -> np.ndarray:
+        """:func:`point_transfer` of the pushers (6, n_p, 3)."""
+        return point_transfer(self.pusher_position_m)
 
     @functools.cached_property
     def pusher_table(self) -> LinearRows:
@@ -506,12 +519,23 @@ def _moment_of(position: np.ndarray, fx, fy, fz) -> tuple[np.ndarray, ...]:
     )
 
 
-def _point_velocity(velocity: np.ndarray, rates: np.ndarray, position: np.ndarray):
-    """Components (n_s, k) of ``V + omega x r`` at points ``position`` (k, 3)."""
-    u, v, w = velocity[:, 0:1], velocity[:, 1:2], velocity[:, 2:3]
-    p, q, r = rates[:, 0:1], rates[:, 1:2], rates[:, 2:3]
-    rx, ry, rz = position[:, 0], position[:, 1], position[:, 2]
-    return u + q * rz - r * ry, v + r * rx - p * rz, w + p * ry - q * rx
+def point_transfer(position_m: np.ndarray) -> np.ndarray:
+    """Matrix (6, k, 3) taking body (V, omega) to the velocities ``V + omega x r`` of points r."""
+    position_m = np.asarray(position_m, dtype=float).reshape(-1, 3)
+    rx, ry, rz = position_m[:, 0], position_m[:, 1], position_m[:, 2]
+    m = np.zeros((6, len(position_m), 3))
+    for i in range(3):
+        m[i, :, i] = 1.0
+    m[3, :, 1], m[3, :, 2] = -rz, ry  # p
+    m[4, :, 0], m[4, :, 2] = rz, -rx  # q
+    m[5, :, 0], m[5, :, 1] = -ry, rx  # r
+    return m
+
+
+def _point_velocity(velocity: np.ndarray, rates: np.ndarray, transfer: np.ndarray):
+    """Components (n_s, k) of ``V + omega x r`` at the points of ``transfer`` (6, k, 3)."""
+    local = np.hstack([velocity, rates]) @ transfer.reshape(6, -1)
+    return local[:, 0::3], local[:, 1::3], local[:, 2::3]
 
 
 def rotor_loads(
@@ -537,7 +561,7 @@ def rotor_loads(
         Interference thrust changes.
     """
     position = vehicle.rotor_position_m  # (n_r, 3)
-    hx, hy, hz = _point_velocity(velocity, rates, position)  # hub velocities (n_s, n_r)
+    hx, hy, hz = _point_velocity(velocity, rates, vehicle.rotor_transfer)  # hubs (n_s, n_r)
     radius = vehicle.rotor_radius_m
     tip = np.maximum(omega, 1e-6) * radius  # ΩR
     rho = vehicle.density_kg_m3
@@ -589,7 +613,7 @@ def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omeg
     if not vehicle.n_pushers:
         return np.zeros((n_s, 3)), np.zeros((n_s, 3)), np.zeros((n_s, 0))
     position = vehicle.pusher_position_m
-    axial = _point_velocity(velocity, rates, position)[0]
+    axial = _point_velocity(velocity, rates, vehicle.pusher_transfer)[0]
     rev_s = np.maximum(omega, 0.0) / (2 * np.pi)
     d = vehicle.pusher_diameter_m
     coefficients = vehicle.pusher_table(axial / np.maximum(rev_s * d, 1e-9))  # ct, cp
@@ -629,7 +653,7 @@ def surface_loads(
     if s is None:
         return np.zeros((n_s, 3)), np.zeros((n_s, 3))
     rho = vehicle.density_kg_m3
-    lu, lv, lw = _point_velocity(velocity, rates, s.position_m)  # (n_s, n_surf)
+    lu, lv, lw = _point_velocity(velocity, rates, s.transfer)  # (n_s, n_surf)
     normal = np.where(s.vertical, lv, lw)
     speed_sq = lu**2 + normal**2
     speed = np.sqrt(speed_sq)
