@@ -68,6 +68,7 @@ from scipy import signal
 from hqcert.dynamics.closed_loop import PILOT_INPUTS
 from hqcert.errors import InputError
 from hqcert.model.files import read_yaml, validate
+from hqcert.reading import input_file
 from hqcert.schema import FileSchema
 from hqcert.validation import finite_float
 
@@ -422,9 +423,7 @@ def load_reference(
         missing signal or contradicting another; a data unit that does not match the requested
         model unit (signal and both units).
     """
-    file = Path(path)
-    if not file.is_file():
-        raise InputError("file not found", file=file)
+    file = input_file(path, "reference data file")
     if file.suffix.lower() == ".csv":
         columns, header_units, where = _read_csv(file)
     elif file.suffix.lower() == ".mat":
