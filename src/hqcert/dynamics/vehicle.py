@@ -1,7 +1,11 @@
 """Nonlinear 6-DOF vehicle: rigid body, rotors and motors, pushers, aero surfaces, interference.
 
 Every function works on a batch of samples: states have shape ``(n_samples, n)`` and parameters
-broadcast over the leading sample axis, so a Monte Carlo batch is one call.
+broadcast over the leading sample axis, so a Monte Carlo batch is one call. The loads of all
+rotors, pushers and surfaces are evaluated together, as arrays over samples x rotors (or
+surfaces), from data stacked once per vehicle (:class:`SurfaceSet`, :func:`point_transfer`,
+the look-ups of :mod:`hqcert.dynamics.tables`): the NumPy calls per step do not grow with the
+number of surfaces or pushers (the rotor spline tables take one call per rotor type).
 
 State vector (per sample)::
 
