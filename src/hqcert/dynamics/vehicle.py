@@ -782,29 +782,32 @@ def rigid_body_derivative(
     u, v, w = x[:, 0], x[:, 1], x[:, 2]
     rates = x[:, 3:6]
     p, q, r = rates[:, 0], rates[:, 1], rates[:, 2]
-    phi, theta, psi = x[:, 6], x[:, 7], x[:, 8]
-    sphi, cphi, sth, cth = np.sin(phi), np.cos(phi), np.sin(theta), np.cos(theta)
-    spsi, cpsi = np.sin(psi), np.cos(psi)
-    gravity = GRAVITY_M_S2 * np.stack([-sth, sphi * cth, cphi * cth], axis=1)
-    accel = force / vehicle.mass_kg[:, None] + gravity - _cross(rates, x[:, 0:3])
+    sine, cosine = np.sin(x[:, 6:9]), np.cos(x[:, 6:9])
+    sphi, sth, spsi = sine[:, 0], sine[:, 1], sine[:, 2]
+    cphi, cth, cpsi = cosine[:, 0], cosine[:, 1], cosine[:, 2]
+    out = np.empty((x.shape[0], N_RIGID))
+    g_cth = GRAVITY_M_S2 * cth
+    gravity = _columns(-GRAVITY_M_S2 * sth, sphi * g_cth, cphi * g_cth)
+    out[:, 0:3] = force / vehicle.mass_kg[:, None] + gravity - _cross(rates, x[:, 0:3])
     h = (vehicle.inertia_kg_m2 @ rates[:, :, None])[:, :, 0]
-    rate_dot = (vehicle.inverse_inertia @ (moment - _cross(rates, h))[:, :, None])[:, :, 0]
-    phi_dot = p + (q * sphi + r * cphi) * sth / cth
-    theta_dot = q * cphi - r * sphi
-    psi_dot = (q * sphi + r * cphi) / cth
+    out[:, 3:6] = (vehicle.inverse_inertia @ (moment - _cross(rates, h))[:, :, None])[:, :, 0]
+    yaw_part = q * sphi + r * cphi
+    out[:, 6] = p + yaw_part * sth / cth
+    out[:, 7] = q * cphi - r * sphi
+    out[:, 8] = yaw_part / cth
     # body to NED
-    xn_dot = (
+    out[:, 9] = (
         cth * cpsi * u
         + (sphi * sth * cpsi - cphi * spsi) * v
         + (cphi * sth * cpsi + sphi * spsi) * w
     )
-    ye_dot = (
+    out[:, 10] = (
         cth * spsi * u
         + (sphi * sth * spsi + cphi * cpsi) * v
         + (cphi * sth * spsi - sphi * cpsi) * w
     )
-    zd_dot = -sth * u + sphi * cth * v + cphi * cth * w
-    return np.column_stack([accel, rate_dot, phi_dot, theta_dot, psi_dot, xn_dot, ye_dot, zd_dot])
+    out[:, 11] = -sth * u + sphi * cth * v + cphi * cth * w
+    return out
 
 
 def climb_rate_m_s(x: np.ndarray) -> np.ndarray:
