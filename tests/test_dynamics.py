@@ -167,6 +167,7 @@ def _doublet(t, start=1.0, width=0.5, amplitude=1.0):
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("speed", [0.0, 6.0])
 def test_small_doublet_matches_the_linear_model(reference_aircraft, speed):
     import control

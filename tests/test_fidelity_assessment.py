@@ -149,6 +149,7 @@ def test_pitch_rate_shifted_beyond_its_band_fails_only_pitch_rate(
     assert verdicts == {"q": False, "theta": True}
 
 
+@pytest.mark.slow
 def test_fidelity_cli_on_the_example(capsys):
     assert main(["fidelity", str(example_plan()), "--json"]) == 0  # the failing card is not gated
     cards = {c["id"]: c for c in json.loads(capsys.readouterr().out)}

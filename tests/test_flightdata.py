@@ -170,6 +170,7 @@ def _band_and_windows(logs):
     return band, window_lengths_s(band[0], SWEEP_S)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["ulog", "dataflash"])
 def test_identified_from_logs_against_exact(logs, kind, exact_bandwidth):
     """Gain and phase within the random error of the exact response over the coherent band;

@@ -235,6 +235,7 @@ def _step_dataflash(folder, aircraft, result, log_start_s, q_shift_deg_s=0.0):
     )
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(("q_shift_deg_s", "q_passes"), [(0.0, True), (2.2, False)])
 def test_time_history_card_from_a_log(
     reference_aircraft, forward_6ms, tmp_path, q_shift_deg_s, q_passes
