@@ -104,3 +104,26 @@ def test_resume_into_a_non_store_exits_2_before_work(tmp_path, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "is not a folder of saved Monte Carlo batches" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["keep.txt"]
+
+
+def test_the_report_says_which_batches_were_recomputed(monkeypatch):
+    from hqcert.report.write import render_html
+    from report_results import monte_carlo_results
+
+    results = monte_carlo_results()
+    study = type(results.uncertainty)
+    plain = study.to_dict
+    saved = {
+        "folder": "runs/batches/hover",
+        "reused_batches": 9,
+        "recomputed_batches": ["batch-000000200.parquet"],
+        "ignored_files": ["notes.txt"],
+    }
+    monkeypatch.setattr(study, "to_dict", lambda self: plain(self) | {"resume": {"hover": saved}})
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    html = render_html(results)
+    assert (
+        "Resumed hover from the saved batches in <code>runs/batches/hover</code>: 9 reused" in html
+    )
+    assert "did not match the manifest's SHA-256: batch-000000200.parquet" in html
+    assert "ignored files the manifest does not list: notes.txt" in html
