@@ -410,7 +410,7 @@ def test_corridor_cli_table_plot_and_bad_input(tmp_path, capsys):
     assert "pusher negative thrust / lift rotor below omega_min; theta 6.2" in out[1]
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert main(["corridor", str(REFERENCE_MODEL), "--speed-m-s", "-1"]) == 2
-    assert "speeds_m_s must be >= 0" in capsys.readouterr().err
+    assert "--speed-m-s: must be >= 0, got -1" in capsys.readouterr().err  # at parse time
     args = ["trim", str(REFERENCE_MODEL), "--speed-m-s", "0", "--lift-rotors", "stopped"]
     assert main(args) == 2
     assert "needs speed_m_s > 0" in capsys.readouterr().err

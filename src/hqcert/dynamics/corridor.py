@@ -13,6 +13,7 @@ attitude that trims and the first that does not.
 
 from __future__ import annotations
 
+import io
 import itertools
 import re
 from collections.abc import Sequence
@@ -21,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hqcert.atomic import write_bytes_atomic
 from hqcert.dynamics.trim import (
     TrimCondition,
     TrimResult,
@@ -207,11 +209,14 @@ class Corridor:
         )
         ax.set_xlabel("airspeed [m/s]")
         ax.set_ylabel("pitch attitude θ [deg] (level flight)")
-        ax.set_title(f"{self.aircraft}: transition corridor")
+        title = ax.set_title(f"{self.aircraft}: transition corridor")
+        title.set_parse_math(False)  # the aircraft's name is text, even with a '$' in it
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3)
-        if path is not None:
-            fig.savefig(path, bbox_inches="tight")
+        if path is not None:  # one atomic file, staged with the command's other outputs
+            buffer = io.BytesIO()
+            fig.savefig(buffer, format=Path(path).suffix.lstrip(".").lower(), bbox_inches="tight")
+            write_bytes_atomic(path, buffer.getvalue())
         return fig
 
 
