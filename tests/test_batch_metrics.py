@@ -108,8 +108,7 @@ def test_bandwidth_matches_single_function(case, request):
             )
             for key in BANDWIDTH_KEYS:
                 got = result.values[f"{axis}.{key}"][i]
-                # the same engine; the batch's channel model also serves the other axes and the
-                # heave fit, whose reduction changes the last digits only
+                # exactly equal with every axis asked for (tests/test_one_engine.py)
                 assert _close(got, getattr(single, key), 1e-10), (case, i, axis, key, got, single)
             assert result.values[f"{axis}.limited_by"][i] == (single.limited_by or "")
             assert result.values[f"{axis}.pio_susceptible"][i] == single.pio_susceptible

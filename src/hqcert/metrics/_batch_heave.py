@@ -130,7 +130,10 @@ def _power_sum(ratio, z, mask, length):
         if length > 1:
             powers[:, :, 1:] = zz[part, :, None]
             np.cumprod(powers[:, :, 1:], axis=2, out=powers[:, :, 1:])
-        out[part] = np.real((c[part, None, :] @ powers)[:, 0, :])
+        # term by term in each row's own order: padding terms add exact zeros, so a row's sum
+        # does not depend on the other rows (a matrix product's summation order would)
+        for j in range(width):
+            out[part] += np.real(c[part, j, None] * powers[:, j, :])
     return out
 
 

@@ -9,10 +9,12 @@ import numpy as np
 from scipy.linalg import expm
 
 from hqcert.axes import ATTITUDE_AXES
+from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, BandwidthResult, bandwidth
+from hqcert.metrics.batch import HEAVE_QUANTITIES, model_evidence
 from hqcert.metrics.modes import Mode, modes
 from hqcert.metrics.stability import unstable_text
-from hqcert.metrics.time_domain import HeaveFit, heave_fit
+from hqcert.metrics.time_domain import HeaveFit
 from hqcert.model.linear import LinearModel
 
 
@@ -106,15 +108,42 @@ def step_response(
 def heave_from_linear(
     model: LinearModel, *, fit_window_s: float = 5.0, dt_s: float = 0.02, pade_order: int = 3
 ) -> HeaveFit:
-    """ADS-33 heave fit of the linear model's climb-rate response to a collective step."""
-    start_s = 1.0
-    t, y = step_response(
-        model, "h_dot", "d_col", duration_s=fit_window_s + 0.5, dt_s=dt_s, pade_order=pade_order
+    """ADS-33 heave fit of the linear model's climb-rate response to a unit collective step.
+
+    The step (at 1 s, from trim) is the Padé-closed model's, and the fit is the one the Monte
+    Carlo makes of a sample (:func:`hqcert.metrics.batch.model_evidence`): the numbers equal a
+    batch sample's exactly.
+    """
+    evidence = model_evidence(
+        model, pade_order=pade_order, heave_fit_window_s=fit_window_s, heave_dt_s=dt_s
     )
-    t_full = np.concatenate([np.arange(0.0, start_s, dt_s), start_s + t])
-    y_full = np.concatenate([np.zeros(t_full.size - t.size), y])
-    collective = (t_full >= start_s).astype(float)
-    return heave_fit(t_full, y_full, collective, fit_window_s=fit_window_s)
+    grid = evidence.heave_grid
+    if evidence.heave is None:
+        return HeaveFit(
+            None,
+            None,
+            None,
+            None,
+            None,
+            None,
+            None,
+            fit_window_s,
+            (0, 0),
+            0,
+            R.REASONS[R.HEAVE_NO_CHANNEL],
+        )
+    defined = evidence.heave_code == R.DEFINED
+    first, stop = (grid["first"], grid["stop"]) if defined else (0, 0)
+    return HeaveFit(
+        *(evidence.heave[q] if defined else None for q in HEAVE_QUANTITIES),
+        step_time_s=grid["step_time"],
+        step_amplitude=grid["amplitude"],
+        trim_h_dot_m_s=0.0,
+        fit_window_s=float(fit_window_s),
+        fit_indices=(first, stop),
+        n_points=stop - first,
+        reason=None if defined else R.REASONS[evidence.heave_code],
+    )
 
 
 def analytic_metrics(

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from hqcert.axes import DEFAULT_BAND_RAD_S, RESPONSE_TYPES
+from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, RESPONSE_TYPES
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics._batch_bandwidth import (
@@ -45,6 +45,7 @@ from hqcert.metrics._batch_bandwidth import (
     OneResponse,
     batch_bandwidth,
 )
+from hqcert.metrics._channel_plan import channel_plan
 from hqcert.metrics._channels import Structure
 from hqcert.model.linear import ChannelResponse
 from hqcert.model.linear_batch import LinearModelBatch
@@ -224,12 +225,17 @@ def bandwidth(
         low_frequency_phase_deg = DEFAULT_LOW_FREQUENCY_PHASE_DEG[response_type]
     reference_deg = finite_float(low_frequency_phase_deg, "low_frequency_phase_deg")
 
-    responses = _responses(response, delay_s, integrate)
+    responses, a = _responses(response, delay_s, integrate)
+    n_pairs = len(responses.loop.pairs) if isinstance(responses, AttitudeResponses) else 1
     values, codes, curves = batch_bandwidth(
-        responses, [response_type], band, int(n_grid), reference_phase_deg=[reference_deg]
+        responses,
+        [response_type] * n_pairs,
+        band,
+        int(n_grid),
+        reference_phase_deg=[reference_deg] * n_pairs,
     )
-    values, codes = values[0], codes[0]
-    _refuse_unusable(int(codes["omega_180_rad_s"][0]), curves)
+    values, codes = values[a], codes[a]
+    _refuse_unusable(int(codes["omega_180_rad_s"][0]), curves, a)
 
     def number(quantity: str) -> float | None:
         value = float(values[quantity][0])
@@ -238,7 +244,7 @@ def bandwidth(
     omega_180, tau_p = number("omega_180_rad_s"), number("tau_p_s")
     if tau_p is not None and phase_delay_method == "fit":
         omega = np.linspace(omega_180, 2.0 * omega_180, _FIT_POINTS)[None, :]
-        phase = curves.phase_at(omega, np.zeros(_FIT_POINTS, dtype=int), responses)[0]
+        phase = curves.phase_at(omega, np.full(_FIT_POINTS, a), responses)[0]
         tau_p = float(-np.polyfit(omega[0], phase, 1)[0] / 2.0)
     reasons = dict.fromkeys(
         R.REASONS[int(codes[q][0])] for q in _REASON_ORDER if codes[q][0] != R.DEFINED
@@ -256,18 +262,18 @@ def bandwidth(
         phase_delay_method=phase_delay_method,
         band_rad_s=band,
         omega_rad_s=curves.grid,
-        gain_db=curves.gain_db[0, 0],
-        phase_deg=np.degrees(curves.phase[0, 0]),
+        gain_db=curves.gain_db[a, 0],
+        phase_deg=np.degrees(curves.phase[a, 0]),
     )
 
 
-def _refuse_unusable(code: int, curves) -> None:
-    """A response that is not finite and nonzero on the grid, or whose phase cannot be
-    unwrapped on it, is bad input to the scalar function."""
+def _refuse_unusable(code: int, curves, a: int) -> None:
+    """A response (pair ``a`` of the curves) that is not finite and nonzero on the grid, or
+    whose phase cannot be unwrapped on it, is bad input to the scalar function."""
     if code == R.BW_NOT_FINITE:
         raise InputError("response must be finite and nonzero in the search band", field="response")
     if code == R.BW_PHASE_TOO_FAST:
-        steps = np.abs(np.angle(curves.values[0, 0, 1:] / curves.values[0, 0, :-1]))
+        steps = np.abs(np.angle(curves.values[a, 0, 1:] / curves.values[a, 0, :-1]))
         at = curves.grid[int(np.argmax(steps))]
         raise InputError(
             f"phase changes by more than {math.degrees(_MAX_GRID_STEP_RAD):g} deg between grid "
@@ -277,21 +283,45 @@ def _refuse_unusable(code: int, curves) -> None:
 
 
 def _responses(response, delay_s: float, integrate: bool):
-    """The attitude response as a batch of one: a linear model's channel through the batched
-    channel model, any other response as a callable (with the extra delay and integration)."""
+    """The attitude response as a batch of one, and the index of its pair.
+
+    A linear model's attitude channel is one pair of the channel model the Monte Carlo builds
+    for the model (:func:`hqcert.metrics._channel_plan.channel_plan` of every attitude axis
+    the model has), so its numbers are the batch's exactly; another channel of a linear model
+    is a channel model of its own; any other response is a callable (with the extra delay and
+    integration).
+    """
     if isinstance(response, ChannelResponse) and not delay_s and not integrate:
         batch = LinearModelBatch.from_model(response.model, 1)
-        return AttitudeResponses(
+        structure = Structure.of(batch)
+        pair = (response.i_out, response.i_in)
+        pairs = _attitude_pairs(response.model)
+        if pair not in pairs:
+            pairs = [pair]
+        plan = channel_plan(response.model, structure, pairs)
+        model = plan.model(batch.A, batch.B, batch.C, batch.D, structure)
+        responses = AttitudeResponses(
             batch.A,
             batch.B,
             batch.C,
             batch.D,
             batch.input_delay_s,
             batch.internal_delay_s,
-            Structure.of(batch),
-            [(response.i_out, response.i_in)],
+            structure,
+            pairs,
+            model=model,
         )
-    return OneResponse(_attitude_response(response, delay_s, integrate))
+        return responses, pairs.index(pair)
+    return OneResponse(_attitude_response(response, delay_s, integrate)), 0
+
+
+def _attitude_pairs(model) -> list[tuple[int, int]]:
+    """(output, input) indices of every attitude axis the model has, in axis order."""
+    return [
+        (model.output_index(out), model.input_index(inp))
+        for out, inp in ATTITUDE_AXES.values()
+        if out in model.output_names and inp in model.input_names
+    ]
 
 
 def _attitude_response(response, delay_s: float, integrate: bool) -> Response:

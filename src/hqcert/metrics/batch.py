@@ -36,10 +36,11 @@ from hqcert.metrics._batch_heave import (
     fast_heave_step,
     heave_grid,
 )
-from hqcert.metrics._batch_modes import CLUSTER_RTOL, closed_loop, loop_modes, loop_states
-from hqcert.metrics._channels import ChannelModel, Structure, needed_entries
+from hqcert.metrics._batch_modes import closed_loop, loop_modes
+from hqcert.metrics._channel_plan import channel_plan
+from hqcert.metrics._channels import Structure
 from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, RESPONSE_TYPES, _band
-from hqcert.metrics.modes import REAL_TOLERANCE
+from hqcert.metrics.modes import mode_numbers
 from hqcert.metrics.stability import unstable_poles
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import positive_float
@@ -256,43 +257,89 @@ def batch_analytic_metrics(
     )
 
 
+@dataclass(frozen=True, eq=False)
+class ModelEvidence:
+    """The batch engine's modes and heave fit of one linear model (a batch of one).
+
+    Attributes
+    ----------
+    eigenvalues : numpy.ndarray of complex
+        Every eigenvalue [1/s] of the Padé-closed model, in no order.
+    heave : dict of str to float or None
+        ``HEAVE_QUANTITIES`` of the heave fit (NaN when undefined); None without a heave
+        channel.
+    heave_code : int
+        Reason code of the heave fit (0: defined).
+    heave_grid : dict or None
+        The fit's time grid (:func:`hqcert.metrics._batch_heave.heave_grid`).
+    """
+
+    eigenvalues: np.ndarray
+    heave: dict | None
+    heave_code: int
+    heave_grid: dict | None
+
+
+def model_evidence(
+    model,
+    *,
+    pade_order: int = 3,
+    heave_fit_window_s: float = 5.0,
+    heave_dt_s: float = 0.02,
+) -> ModelEvidence:
+    """Modes and heave fit of one linear model, computed as the Monte Carlo computes a sample.
+
+    The model is a batch of one whose channel model serves every attitude axis the model has
+    (as :func:`batch_analytic_metrics` builds it for the Monte Carlo, which asks for every
+    axis), so the numbers equal those of a batch sample with the same matrices exactly.
+
+    Parameters
+    ----------
+    model : LinearModel
+    pade_order : int
+        Padé order of the internal delays (1..10).
+    heave_fit_window_s, heave_dt_s : float
+        As for :func:`batch_analytic_metrics` [s].
+    """
+    batch = LinearModelBatch.from_model(model, 1)
+    structure = Structure.of(batch)
+    axes = [
+        (axis, model.output_index(out), model.input_index(inp), "rate")
+        for axis, (out, inp) in ATTITUDE_AXES.items()
+        if out in model.output_names and inp in model.input_names
+    ]
+    window = positive_float(heave_fit_window_s, "heave_fit_window_s")
+    dt = positive_float(heave_dt_s, "heave_dt_s")
+    plan = _Plan(batch, structure, axes, int(pade_order), (), window, dt, bandwidth=False)
+    plan.run(slice(0, 1), None, None)
+    if not plan.has_heave:
+        return ModelEvidence(plan.spectra[0][0], None, R.HEAVE_NO_CHANNEL, None)
+    fit, code = batch_heave_fit(plan.y, plan.grid, window)
+    heave = {q: float(fit[q][0]) for q in HEAVE_QUANTITIES}
+    return ModelEvidence(plan.spectra[0][0], heave, int(code[0]), plan.grid)
+
+
 # ----------------------------------------------------------------------------- stages
 class _Plan:
     """What every chunk of a batch computes, and the per-sample results as they come."""
 
-    def __init__(self, batch, structure, axes, order, tracked, window, dt):
+    def __init__(self, batch, structure, axes, order, tracked, window, dt, bandwidth=True):
         nominal = batch.nominal
+        self.compute_bandwidth = bandwidth
+        self.spectra: list[np.ndarray] = []
         self.batch, self.structure, self.axes, self.order = batch, structure, axes, order
         self.tracked = tracked
         self.tracked_arr = np.array(tracked, dtype=complex)
         self.window, self.dt = window, dt
         n_s = batch.n_samples
-        self.pairs = [(row, col) for _, row, col, _ in axes]
         self.kinds = [kind for *_, kind in axes]
-        self.loop = loop_states(structure)
-        self.has_heave = "h_dot" in nominal.output_names and "d_col" in nominal.input_names
-        self.heave_pair = None
-        self.heave_states = None
-        self.heave_in_loop = False
-        if self.has_heave:
-            self.heave_pair = (nominal.output_index("h_dot"), nominal.input_index("d_col"))
-            rows = [self.heave_pair[0], *structure.z_rows]
-            cols = [self.heave_pair[1], *structure.w_cols]
-            self.heave_states = np.flatnonzero(structure.relevant(rows, cols))
-            self.heave_in_loop = self.loop.size > 0 and bool(
-                np.all(np.isin(self.heave_states, self.loop))
-            )
-        # one channel model per chunk serves the bandwidths and the heave residues
-        model_pairs = list(self.pairs) + ([self.heave_pair] if self.heave_in_loop else [])
-        states = np.zeros(structure.n, dtype=bool)
-        if self.pairs:
-            rows = [r for r, _ in self.pairs] + structure.z_rows
-            cols = [c for _, c in self.pairs] + structure.w_cols
-            states |= structure.relevant(rows, cols)
-        if self.heave_in_loop:
-            states[self.loop] = True
-        self.model_states = np.flatnonzero(states)
-        self.model_entries = needed_entries(structure, model_pairs) if model_pairs else []
+        self.channels = channel_plan(nominal, structure, [(row, col) for _, row, col, _ in axes])
+        self.pairs = self.channels.pairs
+        self.has_heave = self.channels.heave_pair is not None
+        self.heave_pair = self.channels.heave_pair
+        self.heave_states = self.channels.heave_states
+        self.heave_in_loop = self.channels.heave_in_loop
+        self.model_states = self.channels.states
         self.grid = heave_grid(window, dt) if self.has_heave else None
         self.n_fit = self.grid["stop"] - self.grid["n_pad"] if self.has_heave else 0
         self.bandwidth = [{} for _ in axes]
@@ -308,19 +355,8 @@ class _Plan:
         """Compute the samples ``part`` (a slice of the batch)."""
         b = self.batch
         A, B, C, D = b.A[part], b.B[part], b.C[part], b.D[part]
-        model = None
-        if self.model_entries:
-            model = ChannelModel(
-                A,
-                B,
-                C,
-                D,
-                self.structure,
-                self.model_states,
-                self.model_entries,
-                merge_rtol=CLUSTER_RTOL,
-            )
-        if self.axes:
+        model = self.channels.model(A, B, C, D, self.structure)
+        if self.axes and self.compute_bandwidth:
             responses = AttitudeResponses(
                 A,
                 B,
@@ -365,6 +401,7 @@ class _Plan:
             model_states=self.model_states if heave_model is not None else None,
         )
         spectrum = lm.spectrum
+        self.spectra.append(spectrum)
         if spectrum.shape[1]:
             self.spectrum_max[idx] = spectrum.real.max(axis=1)
             if self.tracked:
@@ -429,12 +466,7 @@ class _Plan:
             values[f"heave.{quantity}"] = fit[quantity]
             codes[f"heave.{quantity}"] = fit_code.copy()
         for i in range(len(self.tracked)):
-            lam = self.nearest[:, i]
-            real, imag = lam.real, lam.imag
-            omega_n = np.abs(lam)
-            imag = np.where(np.abs(imag) <= REAL_TOLERANCE * omega_n, 0.0, imag)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                zeta = np.where(omega_n > 0.0, -real / omega_n, np.nan)
+            real, imag, omega_n, zeta = mode_numbers(self.nearest[:, i])
             for quantity, value in zip(MODE_QUANTITIES, (real, imag, omega_n, zeta), strict=True):
                 values[f"mode.{i}.{quantity}"] = value
                 codes[f"mode.{i}.{quantity}"] = np.zeros(n_s, dtype=np.uint8)

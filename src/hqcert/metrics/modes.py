@@ -21,6 +21,7 @@ from typing import Any
 import control
 import numpy as np
 import scipy.linalg
+import scipy.optimize
 
 from hqcert.model.linear import LinearModel
 
@@ -74,16 +75,13 @@ class Mode:
         An imaginary part below ``REAL_TOLERANCE`` of the modulus is rounding of a repeated real
         eigenvalue and is taken as zero.
         """
-        real, imag = float(eigenvalue.real), float(eigenvalue.imag)
-        if abs(imag) <= REAL_TOLERANCE * abs(complex(real, imag)):
-            imag = 0.0
-        omega_n = abs(complex(real, imag))
+        real, imag, omega_n, zeta = (float(x[0]) for x in mode_numbers(np.array([eigenvalue])))
         omega_d = abs(imag)
         return cls(
             real=real,
             imag=imag,
             omega_n_rad_s=omega_n,
-            zeta=-real / omega_n if omega_n > 0.0 else None,
+            zeta=zeta if omega_n > 0.0 else None,
             omega_d_rad_s=omega_d,
             period_s=2.0 * math.pi / omega_d if omega_d > 0.0 else None,
             t_half_s=math.log(2.0) / -real if real < 0.0 else None,
@@ -153,6 +151,23 @@ class ModeSet(Sequence):
         return plots.modes(self, ax)
 
 
+def mode_numbers(eigenvalues: np.ndarray):
+    """Real part [1/s], imaginary part [rad/s], natural frequency ωn [rad/s] and damping ζ [-]
+    of each eigenvalue (ζ NaN where ωn is 0), the one definition of every path.
+
+    An imaginary part below ``REAL_TOLERANCE`` of the modulus is rounding of a repeated real
+    eigenvalue and is taken as zero.
+    """
+    eigenvalues = np.asarray(eigenvalues, dtype=complex)
+    real, imag = eigenvalues.real.copy(), eigenvalues.imag.copy()
+    omega_n = np.abs(eigenvalues)
+    imag[np.abs(imag) <= REAL_TOLERANCE * omega_n] = 0.0
+    omega_n = np.where(imag == 0.0, np.abs(real), omega_n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.where(omega_n > 0.0, -real / omega_n, np.nan)
+    return real, imag, omega_n, zeta
+
+
 def modes(model: LinearModel | control.StateSpace, *, pade_order: int = 3) -> list[Mode]:
     """Every eigenvalue of the state matrix as a :class:`Mode`.
 
@@ -167,7 +182,9 @@ def modes(model: LinearModel | control.StateSpace, *, pade_order: int = 3) -> li
     Returns
     -------
     list of Mode
-        Sorted by natural frequency [rad/s], then imaginary part [1/s].
+        Sorted by natural frequency [rad/s], then imaginary part [1/s]. The eigenvalues of a
+        :class:`LinearModel` are those of the Monte Carlo's engine for the model
+        (:func:`hqcert.metrics.batch.model_evidence`), bit for bit.
     """
     if isinstance(model, LinearModel):
         system = model.rational(pade_order)
@@ -180,11 +197,27 @@ def modes(model: LinearModel | control.StateSpace, *, pade_order: int = 3) -> li
         return []
     names = list(system.state_labels)
     eigenvalues, left, right = scipy.linalg.eig(a, left=True, right=True)
+    if isinstance(model, LinearModel):
+        eigenvalues, vectors = _batch_eigenvalues(model, pade_order, eigenvalues)
+    else:
+        vectors = np.arange(eigenvalues.size)
     result = [
         Mode.from_eigenvalue(lam, _dominant_states(right[:, i], left[:, i], names))
-        for i, lam in enumerate(eigenvalues)
+        for lam, i in zip(eigenvalues, vectors, strict=True)
     ]
     return sorted(result, key=lambda mode: (mode.omega_n_rad_s, mode.imag))
+
+
+def _batch_eigenvalues(model: LinearModel, pade_order: int, full: np.ndarray):
+    """The eigenvalues of the Monte Carlo's engine (a batch of one), and for each the index of
+    the eigenvector of ``full`` (the eigenvalues of the whole Padé-closed matrix) it is paired
+    with: the pairing of least total distance."""
+    from hqcert.metrics.batch import model_evidence
+
+    eigenvalues = model_evidence(model, pade_order=pade_order).eigenvalues
+    distance = np.abs(eigenvalues[:, None] - full[None, :])
+    _, vectors = scipy.optimize.linear_sum_assignment(distance)
+    return eigenvalues, vectors
 
 
 def _dominant_states(
