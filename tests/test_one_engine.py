@@ -3,7 +3,8 @@
 For random stable linear models with input and internal delays and for random perturbations of
 the reference aircraft, every number the nominal path computes (bandwidth, ω180, τp, what limits
 the bandwidth, the PIO flag, the tracked modes, the heave fit) equals, bit for bit, the number
-the Monte Carlo's batched metrics compute for the same sample.
+the Monte Carlo's batched metrics compute for the same sample, and so does the Level of each
+(``evaluate`` of the scalar numbers against ``levels`` of the batch columns).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import numpy as np
 import pytest
 
 from hqcert.axes import ATTITUDE_AXES
+from hqcert.criteria.library import LEVEL_UNDEFINED, LEVEL_WORSE, evaluate, levels, load_criteria
 from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import batch_analytic_metrics
@@ -23,6 +25,12 @@ from test_batch_metrics import BANDWIDTH_KEYS, HEAVE_KEYS, _perturbed
 RESPONSE_TYPES = {"pitch": "acah", "roll": "rate", "yaw": "rate"}
 BAND_RAD_S = (0.1, 100.0)
 N_GRID = 256
+#: Criteria judged on both paths: (criterion id, the batch's column prefix).
+CRITERIA = (
+    ("ads33e.bandwidth.pitch.hover.tracking", "pitch"),
+    ("ads33e.bandwidth.roll.hover.tracking", "roll"),
+    ("ads33e.heave.hover", "heave"),
+)
 
 
 def _random_model(rng: np.random.Generator) -> LinearModel:
@@ -44,7 +52,7 @@ def _random_model(rng: np.random.Generator) -> LinearModel:
     C[p:] = 0.1 * rng.standard_normal((k, n))
     D = np.zeros((p + k, m + k))
     inputs = tuple(
-        Signal(name, "%", float(rng.uniform(0.0, 0.1)))
+        Signal(name, "%", float(rng.uniform(0.03, 0.15)))
         for name in ("d_lon", "d_lat", "d_ped", "d_col")
     )
     return LinearModel(
@@ -90,14 +98,37 @@ def _separated_modes(model: LinearModel) -> list[complex]:
     return [complex(v) for v in values[distance.min(axis=1) > 1e-3]]
 
 
+def _level(criterion, values: dict) -> int:
+    """The Level of :func:`evaluate` of one point, in the codes of :func:`levels`."""
+    if any(v is None for v in values.values()):
+        return LEVEL_UNDEFINED
+    result = evaluate(criterion, values)
+    if result.level is not None:
+        return result.level
+    return LEVEL_UNDEFINED if any(np.isnan(v) for v in values.values()) else LEVEL_WORSE
+
+
+def _assert_levels_equal(result, scalars: list[dict]) -> None:
+    """Levels of the batch columns (the Monte Carlo's form) equal each scalar evaluation."""
+    library = load_criteria()
+    for criterion_id, prefix in CRITERIA:
+        criterion = library.get(criterion_id)
+        columns = {q: result.values[f"{prefix}.{q}"] for q in criterion.inputs}
+        batch_levels = levels(criterion, columns)
+        single = [_level(criterion, {q: s[prefix][q] for q in criterion.inputs}) for s in scalars]
+        np.testing.assert_array_equal(batch_levels, single, err_msg=criterion_id)
+
+
 def _assert_scalar_is_batch(batch: LinearModelBatch) -> None:
     tracked = _separated_modes(batch.nominal)
     assert len(tracked) >= 3
     result = batch_analytic_metrics(
         batch, RESPONSE_TYPES, band_rad_s=BAND_RAD_S, n_grid=N_GRID, tracked_modes=tracked
     )
+    scalars = []
     for i in range(batch.n_samples):
         model = batch.model(i)
+        scalars.append({})
         for axis, (output, pilot) in ATTITUDE_AXES.items():
             single = bandwidth(
                 model.siso_response(output, pilot),
@@ -109,7 +140,9 @@ def _assert_scalar_is_batch(batch: LinearModelBatch) -> None:
                 _equal(result.values[f"{axis}.{key}"][i], getattr(single, key), f"{i} {axis}.{key}")
             assert result.values[f"{axis}.limited_by"][i] == (single.limited_by or "")
             assert result.values[f"{axis}.pio_susceptible"][i] == single.pio_susceptible
+            scalars[i][axis] = single.to_dict()
         heave = heave_from_linear(model)
+        scalars[i]["heave"] = heave.to_dict()
         for key in HEAVE_KEYS:
             _equal(result.values[f"heave.{key}"][i], getattr(heave, key), f"{i} heave.{key}")
         found = modes(model)
@@ -126,6 +159,7 @@ def _assert_scalar_is_batch(batch: LinearModelBatch) -> None:
             _equal(abs(result.values[f"mode.{j}.imag_rad_s"][i]), abs(mode.imag), f"{i} mode.{j}")
         assert not result.values["unstable"][i]
         _equal(result.values["max_real_part_1_s"][i], max(mo.real for mo in found), f"{i} max")
+    _assert_levels_equal(result, scalars)
 
 
 @pytest.mark.parametrize("seed", [1, 2])
