@@ -198,9 +198,9 @@ def test_batched_levels_equal_the_scalar_evaluation_for_every_criterion():
 
 def _spread(criterion, quantity, row, rng) -> np.ndarray:
     """Values spanning the criterion's boundaries for one quantity."""
-    if criterion.chart is not None:
-        chart = criterion.chart
-        lo, hi = chart.x_range if quantity == criterion.metric.x else chart.y_range
+    plane = criterion.chart if criterion.chart is not None else criterion.region
+    if plane is not None:
+        lo, hi = plane.x_range if quantity == criterion.metric.x else plane.y_range
     else:
         limits = criterion.table.rows[row] if criterion.table is not None else criterion.limits
         bounds = [
