@@ -1,7 +1,8 @@
 """Tests of the MIL-F-8785C cruise criteria, range and Level 3 limits, merged loading, and the
 classification of the modes that modal criteria read.
 
-Expected numbers are typed in by hand from the reference hq-criteria.md (§8).
+Expected numbers are typed in by hand from the MIL-F-8785C secondary literature cited in
+requirements/mil-f-8785c.yaml.
 """
 
 from __future__ import annotations
@@ -335,7 +336,7 @@ VALID = {
             "id": "test-doc.short_period",
             "title": "Short period",
             "document": "MIL-F-8785C",
-            "source": "hq-criteria.md §8",
+            "source": "MIL-F-8785C secondary literature",
             "status": "provisional",
             "status_note": "provisional",
             "axis": "pitch",

@@ -90,7 +90,7 @@ def test_hover_trim_balances_weight_per_rotor(reference_aircraft):
     assert max(abs(v) for v in result.residuals.values()) < 1e-9
 
 
-def test_interference_changes_trim_throttle_like_the_founding_study(reference_aircraft):
+def test_interference_changes_trim_throttle_like_the_reference_study(reference_aircraft):
     """6 m/s, level: rows 1 and 3 lower, rows 2 and 4 higher (paper: about -3 % and +5 %)."""
     off = trim(reference_aircraft, TrimCondition(speed_m_s=6.0, interference=False))
     on = trim(reference_aircraft, TrimCondition(speed_m_s=6.0, interference=True))

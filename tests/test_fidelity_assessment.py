@@ -1,4 +1,5 @@
-"""Fidelity test cards on the reference vehicle: the founding study's interference question."""
+"""Fidelity test cards on the reference vehicle: the interference question of the Politecnico di
+Milano study."""
 
 import json
 from pathlib import Path

@@ -50,7 +50,7 @@ def test_mixer_inverts_effectiveness_and_has_physical_signs(reference_aircraft):
     roll = dict(zip(names, m[:, 1], strict=True))
     yaw = dict(zip(names, m[:, 3], strict=True))
     # nose up inside each fore/aft pair: rows 1 and 3 up, rows 2 and 4 down, 0.93 N per N m
-    # (the founding study's re-trim of the 1 N m tail moment with +-0.93 N per propeller)
+    # (the Politecnico di Milano study's re-trim of the 1 N m tail moment, +-0.93 N per propeller)
     for name, value in pitch.items():
         assert value == pytest.approx(0.926 if name[1] in "13" else -0.926, abs=1e-3)
     assert roll["R1L"] > 0 > roll["R1R"]  # right roll: left rotors up

@@ -1,7 +1,8 @@
 """MHQRM matrix (MOC VTOL.2135) and the cell verdicts.
 
-The expected cells are typed in by hand from the reference cruise table (mhqrm.yaml, the
-founding paper's Figure 1); the probabilities are worked by hand as exact fractions.
+The expected cells are typed in by hand from the reference cruise table (MOC VTOL.2135 example,
+as reproduced in the Politecnico di Milano eVTOL study, its Figure 1); the probabilities are
+worked by hand as exact fractions.
 """
 
 from __future__ import annotations

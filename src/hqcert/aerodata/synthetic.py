@@ -385,7 +385,7 @@ def write_case(
     return write_run_set(target / run_file, runs)
 
 
-#: reference geometry and flow of the examples (the founding study's vehicle at 6 m/s)
+#: reference geometry and flow of the examples (the Politecnico di Milano study's vehicle at 6 m/s)
 EXAMPLE_RUN = {
     "speed_m_s": 6.0,
     "density_kg_m3": 1.225,

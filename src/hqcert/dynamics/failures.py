@@ -71,7 +71,8 @@ MHQRM_ROW = {
     "remote": "probable_remote",
     "extremely_remote": "extremely_remote",
 }
-"""Failure-condition row of the MHQRM matrix (``mhqrm.yaml``) for each probability class."""
+"""Failure-condition row of the MHQRM matrix (``requirements/mhqrm-vtol2135.yaml``) for each
+probability class."""
 
 REALLOCATION_METHODS = ("pseudo_inverse", "max_margin_hover")
 SENSED_SIGNALS = ("theta", "q", "phi", "p", "r", "h_dot")

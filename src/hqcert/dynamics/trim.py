@@ -5,9 +5,9 @@ The lift rotors are a trim choice (``TrimCondition.lift_rotors``):
 * ``powered`` (powered lift and mixed flight, the default): unknowns pitch and roll attitude,
   the four virtual commands (thrust, roll, pitch and yaw moments) and the pusher speed, the
   control surfaces at zero. With a prescribed pitch attitude (the default in forward flight,
-  level fuselage as in the founding study) the pusher speed is solved; with ``pitch_deg=None``
-  the pusher throttle is fixed (default off) and the pitch attitude is solved (the only choice
-  in hover).
+  level fuselage as in the Politecnico di Milano study) the pusher speed is solved; with
+  ``pitch_deg=None`` the pusher throttle is fixed (default off) and the pitch attitude is solved
+  (the only choice in hover).
 * ``stopped`` (wing-borne): every lift motor off, the wing carries the weight; unknowns pitch and
   roll attitude, the pusher speed and the control-surface deflections (elevator, ailerons,
   rudder of the model file).

@@ -4,15 +4,16 @@ Every function takes 1-D arrays on one uniform, strictly increasing time grid [s
 frozen result whose ``reason`` is None, or says why the metric is undefined (its values are then
 None). Angles and angular rates are given in rad and rad/s and reported in deg and deg/s.
 
-* Heave response (hover, hq-criteria.md §6): the vertical rate after a collective step is fitted
-  by least squares to ``ḣ/δc = K e^(-τ s) / (T s + 1)``, i.e. ``K A (1 - e^(-(t - t0 - τ)/T))``
-  for ``t > t0 + τ`` and 0 before, with ``τ = τ_ḣeq`` and ``T = T_ḣeq``.
-* Attitude quickness (§3): ``Q = peak |rate| / peak |attitude change|`` [1/s] of one rapid attitude
+* Heave response (hover, ADS-33E-PRF height response): the vertical rate after a collective
+  step is fitted by least squares to ``ḣ/δc = K e^(-τ s) / (T s + 1)``, i.e.
+  ``K A (1 - e^(-(t - t0 - τ)/T))`` for ``t > t0 + τ`` and 0 before, with ``τ = τ_ḣeq`` and
+  ``T = T_ḣeq``.
+* Attitude quickness: ``Q = peak |rate| / peak |attitude change|`` [1/s] of one rapid attitude
   change, with ``Δ_min``, the smallest attitude change from trim after the peak change.
-* Inter-axis coupling (hover, §7): peak off-axis attitude change within a window over the on-axis
+* Inter-axis coupling (hover): peak off-axis attitude change within a window over the on-axis
   attitude change at the end of the window; yaw due to collective: peak yaw-rate change within the
   first 3 s over the vertical-rate change at 3 s.
-* Control power (§4): the peak rate magnitude achieved within a window after a full-stick step.
+* Control power: the peak rate magnitude achieved within a window after a full-stick step.
 
 Changes are taken from the value at the start time (trim); values at a start or end time between
 samples are linearly interpolated.
@@ -454,7 +455,7 @@ def quickness_series(manoeuvres: Iterable) -> list[Quickness]:
 def pitch_roll_coupling(
     t_s, on_axis_rad, off_axis_rad, *, start_s: float, window_s: float = COUPLING_WINDOW_S
 ) -> Coupling:
-    """Inter-axis coupling ratio of a pitch or roll input, hover (ADS-33E, hq-criteria.md §7).
+    """Inter-axis coupling ratio of a pitch or roll input, hover (ADS-33E-PRF interaxis coupling).
 
     Parameters
     ----------
