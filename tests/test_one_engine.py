@@ -171,3 +171,15 @@ def test_random_delayed_models_scalar_equals_batch(seed):
 def test_perturbed_reference_aircraft_scalar_equals_batch(fixture, request):
     _, model = request.getfixturevalue(fixture)
     _assert_scalar_is_batch(_perturbed(model, 4, 20261219))
+
+
+def test_asked_axes_do_not_change_the_numbers():
+    """The channel model serves every attitude axis whichever are asked for: asking for pitch
+    alone gives the pitch, heave and mode numbers of asking for all three, bit for bit."""
+    batch = _random_batch(3, 4)
+    tracked = _separated_modes(batch.nominal)
+    every = batch_analytic_metrics(batch, RESPONSE_TYPES, tracked_modes=tracked)
+    pitch = batch_analytic_metrics(batch, {"pitch": "acah"}, tracked_modes=tracked)
+    assert not any(key.startswith(("roll.", "yaw.")) for key in pitch.values)
+    for key, value in pitch.values.items():
+        np.testing.assert_array_equal(value, every.values[key], err_msg=key)

@@ -9,10 +9,12 @@ heave channel lies in the delay loop) on the states those need.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
+from hqcert.axes import ATTITUDE_AXES
 from hqcert.metrics._batch_modes import CLUSTER_RTOL, loop_states
 from hqcert.metrics._channels import ChannelModel, Structure, needed_entries
 
@@ -55,6 +57,17 @@ class ChannelPlan:
         return ChannelModel(
             A, B, C, D, structure, self.states, self.entries, merge_rtol=CLUSTER_RTOL
         )
+
+
+def attitude_axes(model, response_types: Mapping[str, str]) -> list[tuple[str, int, int, str]]:
+    """``(axis, output row, input column, response type)`` of every attitude axis the model
+    has, in axis order. The channel model always serves all of them, so a sample's numbers do
+    not depend on which axes were asked for; an axis not asked for is typed "rate"."""
+    return [
+        (axis, model.output_index(out), model.input_index(inp), response_types.get(axis, "rate"))
+        for axis, (out, inp) in ATTITUDE_AXES.items()
+        if out in model.output_names and inp in model.input_names
+    ]
 
 
 def channel_plan(nominal, structure: Structure, pairs) -> ChannelPlan:

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
-from hqcert.axes import ATTITUDE_AXES, DEFAULT_BAND_RAD_S, RESPONSE_TYPES
+from hqcert.axes import DEFAULT_BAND_RAD_S, RESPONSE_TYPES
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
 from hqcert.metrics._batch_bandwidth import (
@@ -45,7 +45,7 @@ from hqcert.metrics._batch_bandwidth import (
     OneResponse,
     batch_bandwidth,
 )
-from hqcert.metrics._channel_plan import channel_plan
+from hqcert.metrics._channel_plan import attitude_axes, channel_plan
 from hqcert.metrics._channels import Structure
 from hqcert.model.linear import ChannelResponse
 from hqcert.model.linear_batch import LinearModelBatch
@@ -295,7 +295,7 @@ def _responses(response, delay_s: float, integrate: bool):
         batch = LinearModelBatch.from_model(response.model, 1)
         structure = Structure.of(batch)
         pair = (response.i_out, response.i_in)
-        pairs = _attitude_pairs(response.model)
+        pairs = [(row, col) for _, row, col, _ in attitude_axes(response.model, {})]
         if pair not in pairs:
             pairs = [pair]
         plan = channel_plan(response.model, structure, pairs)
@@ -313,15 +313,6 @@ def _responses(response, delay_s: float, integrate: bool):
         )
         return responses, pairs.index(pair)
     return OneResponse(_attitude_response(response, delay_s, integrate)), 0
-
-
-def _attitude_pairs(model) -> list[tuple[int, int]]:
-    """(output, input) indices of every attitude axis the model has, in axis order."""
-    return [
-        (model.output_index(out), model.input_index(inp))
-        for out, inp in ATTITUDE_AXES.values()
-        if out in model.output_names and inp in model.input_names
-    ]
 
 
 def _attitude_response(response, delay_s: float, integrate: bool) -> Response:

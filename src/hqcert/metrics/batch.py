@@ -37,7 +37,7 @@ from hqcert.metrics._batch_heave import (
     heave_grid,
 )
 from hqcert.metrics._batch_modes import closed_loop, loop_modes
-from hqcert.metrics._channel_plan import channel_plan
+from hqcert.metrics._channel_plan import attitude_axes, channel_plan
 from hqcert.metrics._channels import Structure
 from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, RESPONSE_TYPES, _band
 from hqcert.metrics.modes import mode_numbers
@@ -239,12 +239,13 @@ def batch_analytic_metrics(
     nominal = batch.nominal
     structure = Structure.of(batch)
     n_s = batch.n_samples
-    axes = [
-        (axis, nominal.output_index(out), nominal.input_index(inp), response_types[axis])
-        for axis, (out, inp) in ATTITUDE_AXES.items()
-        if axis in response_types
-    ]
-    plan = _Plan(batch, structure, axes, int(pade_order), tracked, window, dt)
+    for axis in response_types:  # a missing channel of an asked axis: the model's error
+        nominal.output_index(ATTITUDE_AXES[axis][0])
+        nominal.input_index(ATTITUDE_AXES[axis][1])
+    axes = attitude_axes(nominal, response_types)
+    plan = _Plan(
+        batch, structure, axes, int(pade_order), tracked, window, dt, wanted=set(response_types)
+    )
     for lo in range(0, n_s, CHUNK):
         plan.run(slice(lo, min(n_s, lo + CHUNK)), band, int(n_grid))
     values, codes, diagnostics = plan.results()
@@ -290,8 +291,8 @@ def model_evidence(
     """Modes and heave fit of one linear model, computed as the Monte Carlo computes a sample.
 
     The model is a batch of one whose channel model serves every attitude axis the model has
-    (as :func:`batch_analytic_metrics` builds it for the Monte Carlo, which asks for every
-    axis), so the numbers equal those of a batch sample with the same matrices exactly.
+    (as :func:`batch_analytic_metrics` builds it), so the numbers equal those of a batch sample
+    with the same matrices exactly.
 
     Parameters
     ----------
@@ -303,14 +304,10 @@ def model_evidence(
     """
     batch = LinearModelBatch.from_model(model, 1)
     structure = Structure.of(batch)
-    axes = [
-        (axis, model.output_index(out), model.input_index(inp), "rate")
-        for axis, (out, inp) in ATTITUDE_AXES.items()
-        if out in model.output_names and inp in model.input_names
-    ]
+    axes = attitude_axes(model, {})
     window = positive_float(heave_fit_window_s, "heave_fit_window_s")
     dt = positive_float(heave_dt_s, "heave_dt_s")
-    plan = _Plan(batch, structure, axes, int(pade_order), (), window, dt, bandwidth=False)
+    plan = _Plan(batch, structure, axes, int(pade_order), (), window, dt, wanted=set())
     plan.run(slice(0, 1), None, None)
     if not plan.has_heave:
         return ModelEvidence(plan.spectra[0][0], None, R.HEAVE_NO_CHANNEL, None)
@@ -323,9 +320,9 @@ def model_evidence(
 class _Plan:
     """What every chunk of a batch computes, and the per-sample results as they come."""
 
-    def __init__(self, batch, structure, axes, order, tracked, window, dt, bandwidth=True):
+    def __init__(self, batch, structure, axes, order, tracked, window, dt, wanted):
         nominal = batch.nominal
-        self.compute_bandwidth = bandwidth
+        self.wanted = wanted
         self.spectra: list[np.ndarray] = []
         self.batch, self.structure, self.axes, self.order = batch, structure, axes, order
         self.tracked = tracked
@@ -356,7 +353,7 @@ class _Plan:
         b = self.batch
         A, B, C, D = b.A[part], b.B[part], b.C[part], b.D[part]
         model = self.channels.model(A, B, C, D, self.structure)
-        if self.axes and self.compute_bandwidth:
+        if self.axes and self.wanted:
             responses = AttitudeResponses(
                 A,
                 B,
@@ -453,6 +450,8 @@ class _Plan:
         values: dict[str, np.ndarray] = {}
         codes: dict[str, np.ndarray] = {}
         for a, (axis, *_) in enumerate(self.axes):
+            if axis not in self.wanted:
+                continue
             for quantity in QUANTITIES:
                 key = f"{axis}.{quantity}"
                 values[key] = np.concatenate(self.bandwidth[a][quantity])
