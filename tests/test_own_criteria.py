@@ -165,3 +165,30 @@ def test_own_mhqrm_table_adds_a_phase(tmp_path):
     assert matrix.cell("hover", "NFE", "light", "nominal") == matrix.cell(
         "cruise", "NFE", "light", "nominal"
     )
+
+
+def test_command_line_mhqrm_table_is_read_after_the_plans_and_hashed(tmp_path):
+    data = yaml.safe_load((data_dir("requirements") / "mhqrm-vtol2135.yaml").read_text())
+    hover = dict(data["phases"]["cruise"], label="Hover (own table)")
+    own = _write(tmp_path / "own-mhqrm.yaml", {"phases": {"own-hover": hover}})
+    plan = _plan(tmp_path, mhqrm={"tables": {"hover": "own-hover"}, "calm_air_as": "light"})
+    plan_data = yaml.safe_load(plan.read_text())
+    plan_data["conditions"][0].update(phase="hover", envelope="NFE")
+    _write(plan, plan_data)
+    out = tmp_path / "report"
+    # without the table the plan names a phase table that does not exist: bad input
+    assert main(["assess", str(plan), "-o", str(out)]) == 2
+    assert main(["assess", str(plan), "-o", str(out), "--mhqrm-table", str(own)]) == 0
+    results = json.loads((out / "results.json").read_text())
+    inputs = {
+        (f["role"], Path(f["path"]).name): f["sha256"] for f in results["provenance"]["inputs"]
+    }
+    assert inputs[("MHQRM table", "own-mhqrm.yaml")] == hashlib.sha256(own.read_bytes()).hexdigest()
+    assert "Hover (own table)" in (out / "index.html").read_text()
+
+
+def test_command_line_mhqrm_table_without_an_mhqrm_section_exits_2(tmp_path, capsys):
+    own = _write(tmp_path / "own-mhqrm.yaml", {"phases": {}})
+    plan = _plan(tmp_path)
+    assert main(["assess", str(plan), "-o", str(tmp_path / "o"), "--mhqrm-table", str(own)]) == 2
+    assert "no mhqrm section" in capsys.readouterr().err

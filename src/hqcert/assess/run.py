@@ -173,6 +173,8 @@ def run_assessment(
     batch_size: int | None = None,
     aircraft: Aircraft | None = None,
     library: CriteriaLibrary | None = None,
+    tolerances: tuple[str | Path, ...] = (),
+    mhqrm_tables: tuple[str | Path, ...] = (),
 ) -> AssessmentResults:
     """Run every check of a plan, and its Monte Carlo when the plan specifies uncertainty.
 
@@ -181,8 +183,9 @@ def run_assessment(
     uncertainty specification; ``options`` say where the Monte Carlo runs (executor, workers,
     saved batches) and how the run talks (``options.log``: a line per stage, the results as
     decided, progress bars). ``criteria``: criteria files read after the bundled ones and the
-    plan's ``criteria:`` (a known id is replaced, a new one added). ``aircraft`` replaces the
-    plan's model and ``library`` the whole criteria set.
+    plan's ``criteria:`` (a known id is replaced, a new one added); ``tolerances`` and
+    ``mhqrm_tables`` likewise come after the plan's ``tolerances:`` and ``mhqrm.table_files``.
+    ``aircraft`` replaces the plan's model and ``library`` the whole criteria set.
 
     Raises
     ------
@@ -202,6 +205,7 @@ def run_assessment(
     # the plan's relative paths start from the folder of this path
     plan_path = plan.folder / f"{plan.name}.yaml" if plan.file is None else Path(plan.file)
     check_references(plan, Path(plan_path), model_path)  # before anything is read or computed
+    plan = _with_command_line_files(plan, tolerances, mhqrm_tables)
     options = options or RunOptions()
     log = options.log
     spec = apply_overrides(plan.uncertainty, samples, seed, batch_size)
@@ -466,6 +470,24 @@ def check_references(plan: Plan, plan_path: Path, model: Path) -> None:
             )
     if plan.failures is not None:
         plan_reference(plan_path, model, plan.failures.file, "failures.file")
+
+
+def _with_command_line_files(
+    plan: Plan, tolerances: tuple[str | Path, ...], mhqrm_tables: tuple[str | Path, ...]
+) -> Plan:
+    """The plan with tolerance and MHQRM table files of the command line read after its own.
+
+    The files are the user's explicit choice, so they are not confined to the plan's folder;
+    they enter the plan as absolute paths (and so its provenance, with their hashes)."""
+    if mhqrm_tables and plan.mhqrm is None:
+        raise InputError("an MHQRM table file was given, but the plan has no mhqrm section")
+    update = {}
+    if tolerances:
+        update["tolerances"] = [*plan.tolerances, *(str(Path(f).resolve()) for f in tolerances)]
+    if mhqrm_tables:
+        files = [*plan.mhqrm.table_files, *(str(Path(f).resolve()) for f in mhqrm_tables)]
+        update["mhqrm"] = plan.mhqrm.model_copy(update={"table_files": files})
+    return plan.model_copy(update=update) if update else plan
 
 
 def run_plan_fidelity(

@@ -72,6 +72,20 @@ def build_parser() -> argparse.ArgumentParser:
         help="criteria file read after the bundled ones and the plan's (repeatable): a known "
         "criterion id is replaced, a new one added",
     )
+    assess.add_argument(
+        "--tolerances",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="CS-FSTD(H) tolerance file read after the bundled one and the plan's (repeatable)",
+    )
+    assess.add_argument(
+        "--mhqrm-table",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="MHQRM table file read after the bundled one and the plan's (repeatable)",
+    )
     mc = assess.add_argument_group("Monte Carlo (needs an uncertainty specification in the plan)")
     mc.add_argument(
         "--samples",
@@ -376,6 +390,8 @@ def _cmd_assess(args) -> int:
         seed=args.seed,
         options=options,
         criteria=tuple(args.criteria),
+        tolerances=tuple(args.tolerances),
+        mhqrm_tables=tuple(args.mhqrm_table),
         batch_size=args.batch_size,
     )
     out_dir = Path(args.output or Path("reports") / safe_name(results.plan_name, "plan name"))
