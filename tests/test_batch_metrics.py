@@ -109,21 +109,20 @@ def test_bandwidth_matches_single_function(case, request):
             for key in BANDWIDTH_KEYS:
                 got = result.values[f"{axis}.{key}"][i]
                 # exactly equal with every axis asked for (tests/test_one_engine.py)
-                assert _close(got, getattr(single, key), 1e-10), (case, i, axis, key, got, single)
+                assert _close(got, getattr(single, key), 0.0), (case, i, axis, key, got, single)
             assert result.values[f"{axis}.limited_by"][i] == (single.limited_by or "")
             assert result.values[f"{axis}.pio_susceptible"][i] == single.pio_susceptible
 
 
 @pytest.mark.parametrize("case", ["hover", "forward"])
 def test_heave_matches_single_function(case, request):
-    """One solver: every sample's fit equals the per-model fit (whose step response comes from
-    the Padé-closed model's matrix exponential, the batch's from its poles and residues)."""
+    """One engine: every sample's fit equals the per-model fit (a batch of one) exactly."""
     batch, _, result = request.getfixturevalue(case)
     for i in range(batch.n_samples):
         single = heave_from_linear(batch.model(i))
         for key in HEAVE_KEYS:
             got = result.values[f"heave.{key}"][i]
-            assert _close(got, getattr(single, key)), (case, i, key, got, single)
+            assert _close(got, getattr(single, key), 0.0), (case, i, key, got, single)
 
 
 @pytest.mark.parametrize("case", ["hover", "forward"])
@@ -163,10 +162,10 @@ def test_single_sample_batch_equals_single_functions(aircraft):
             n_grid=256,
         )
         for key in BANDWIDTH_KEYS:
-            assert _close(result.values[f"{axis}.{key}"][0], getattr(single, key), 1e-9)
+            assert _close(result.values[f"{axis}.{key}"][0], getattr(single, key), 0.0)
     single = heave_from_linear(model)
     for key in HEAVE_KEYS:
-        assert _close(result.values[f"heave.{key}"][0], getattr(single, key))
+        assert _close(result.values[f"heave.{key}"][0], getattr(single, key), 0.0)
     eigenvalues = np.array([complex(m.real, m.imag) for m in modes(model)])
     for j, nominal in enumerate(tracked):
         match = eigenvalues[np.argmin(np.abs(eigenvalues - nominal))]
@@ -294,7 +293,7 @@ def test_defective_block_uses_the_resolvent_and_matches_bandwidth():
             batch.model(i).siso_response("theta", "d_lon"), band_rad_s=(0.1, 100.0), n_grid=256
         )
         for key in BANDWIDTH_KEYS:
-            assert _close(result.values[f"pitch.{key}"][i], getattr(single, key), 1e-9), key
+            assert _close(result.values[f"pitch.{key}"][i], getattr(single, key), 0.0), key
 
 
 def test_hidden_mode_seen_by_the_heave_channel():
@@ -333,14 +332,15 @@ def test_hidden_mode_seen_by_the_heave_channel():
     for i in range(batch.n_samples):
         single = heave_from_linear(batch.model(i))
         for key in HEAVE_KEYS:
-            assert _close(result.values[f"heave.{key}"][i], getattr(single, key)), key
+            assert _close(result.values[f"heave.{key}"][i], getattr(single, key), 0.0), (i, key)
         eigenvalues = np.array([complex(m.real, m.imag) for m in modes(batch.model(i))])
         assert abs(result.values["max_real_part_1_s"][i] - eigenvalues.real.max()) < 1e-9
 
 
 def test_heave_path_outside_the_loop_uses_the_matrix_exponential():
     """A collective filter upstream of the loop: the step response comes from the exact
-    zero-order-hold recursion and still matches the per-model fit."""
+    zero-order-hold recursion and equals the per-model fit exactly (with and without an input
+    delay in one batch)."""
     A = np.array(
         [[-5.0, 0.0, 0.0, 0.0], [1.0, -4.0, 0.0, 0.0], [0.0, 0.0, -4.0, 0.0], [0.0, 1.0, 1.0, -1.5]]
     )
@@ -373,7 +373,7 @@ def test_heave_path_outside_the_loop_uses_the_matrix_exponential():
     for i in range(batch.n_samples):
         single = heave_from_linear(batch.model(i))
         for key in HEAVE_KEYS:
-            assert _close(result.values[f"heave.{key}"][i], getattr(single, key)), key
+            assert _close(result.values[f"heave.{key}"][i], getattr(single, key), 0.0), (i, key)
 
 
 # ----------------------------------------------------------------------------- batching

@@ -261,24 +261,27 @@ def expm_heave_step(a, b, c, d, input_delay_s, order, dt_s, n_steps) -> np.ndarr
     """
     n_s = a.shape[0]
     tau_in = np.asarray(input_delay_s, dtype=float)
-    if np.any(tau_in > 0.0):
+    positive = tau_in > 0.0
+    if positive.any() and not positive.all():
+        # with and without an input delay apart: a sample's matrices do not depend on the others'
+        y = np.empty((n_s, n_steps))
+        for group in (positive, ~positive):
+            y[group] = expm_heave_step(
+                a[group], b[group], c[group], d[group], tau_in[group], order, dt_s, n_steps
+            )
+        return y
+    if positive.any():
         ua, ub, uc, ud = pade_unit_realization(order)
         o = ua.shape[0]
-        positive = tau_in > 0.0
-        inv = np.where(positive, 1.0 / np.where(positive, tau_in, 1.0), 0.0)
+        inv = 1.0 / tau_in
         n = a.shape[1]
         big = np.zeros((n_s, o + n, o + n))
         big[:, :o, :o] = ua[None] * inv[:, None, None]
         big[:, o:, :o] = b[:, :, None] * uc[None]
         big[:, o:, o:] = a
-        b_new = np.concatenate(
-            [ub[None, :, 0] * inv[:, None], b * np.where(positive, ud, 1.0)[:, None]], axis=1
-        )
-        # zero input delay: the approximant states are unreachable (zero input column)
-        big[~positive, o:, :o] = 0.0
+        b_new = np.concatenate([ub[None, :, 0] * inv[:, None], b * ud], axis=1)
         c = np.concatenate([np.zeros((n_s, o)) + (d[:, None] * uc[0])[:, :], c], axis=1)
-        c[~positive, :o] = 0.0
-        d = d * np.where(positive, ud, 1.0)
+        d = d * ud
         a, b = big, b_new
     n = a.shape[1]
     block = np.zeros((n_s, n + 1, n + 1))
