@@ -2,7 +2,8 @@
 
 For random stable linear models with input and internal delays and for random perturbations of
 the reference aircraft, every number the nominal path computes (bandwidth, ω180, τp, what limits
-the bandwidth, the PIO flag, the tracked modes, the heave fit) equals, bit for bit, the number
+the bandwidth, the PIO flag, the tracked modes, the closed-loop poles judged for stability,
+the heave fit) equals, bit for bit, the number
 the Monte Carlo's batched metrics compute for the same sample, and so does the Level of each
 (``evaluate`` of the scalar numbers against ``levels`` of the batch columns).
 """
@@ -18,6 +19,7 @@ from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import batch_analytic_metrics
 from hqcert.metrics.modes import modes
+from hqcert.metrics.stability import closed_loop_poles
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
 from hqcert.model.linear_batch import LinearModelBatch
 from test_batch_metrics import BANDWIDTH_KEYS, HEAVE_KEYS, _perturbed
@@ -159,6 +161,7 @@ def _assert_scalar_is_batch(batch: LinearModelBatch) -> None:
             _equal(abs(result.values[f"mode.{j}.imag_rad_s"][i]), abs(mode.imag), f"{i} mode.{j}")
         assert not result.values["unstable"][i]
         _equal(result.values["max_real_part_1_s"][i], max(mo.real for mo in found), f"{i} max")
+        _equal(result.values["max_real_part_1_s"][i], closed_loop_poles(model).real.max(), "poles")
     _assert_levels_equal(result, scalars)
 
 

@@ -61,8 +61,18 @@ def closed_loop_poles(model, pade_order: int = 3) -> np.ndarray:
     model : hqcert.model.linear.LinearModel
     pade_order : int
         Padé order of every delay (1..10), the assessment's ``settings.pade_order``.
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The eigenvalues the Monte Carlo's engine computes for the model (a batch of one,
+        :func:`hqcert.metrics.batch.model_evidence`), in no order: one stability decision on
+        every path.
     """
-    return np.linalg.eigvals(np.asarray(model.rational(pade_order).A))
+    from hqcert.metrics.batch import model_evidence  # the batch engine judges with this rule
+
+    model.rational(pade_order)  # validates the order
+    return model_evidence(model, pade_order=pade_order).eigenvalues
 
 
 def unstable_text(poles) -> str | None:
