@@ -191,7 +191,7 @@ def test_monte_carlo_section_shows_the_study(mc_html, mc_results):
     assert "P(Level &lt;= required) &gt;= 0.95" in section  # the rule, escaped
     for parameter in MC_PARAMETERS:
         assert f"<code>{parameter}</code>" in section
-    assert "std_pct = 10.0" in section and "low = 0.02, high = 0.06" in section
+    assert "std_pct = 10<" in section and "low = 0.02, high = 0.06" in section  # as given
     assert "sensor delay &lt;script&gt;" in section and "<script>" not in mc_html
     assert "1.23 %" in section and "exact" in section  # linearity errors
     assert f"mc-samples-seed{MC_SEED}.csv" in section
