@@ -17,9 +17,8 @@ from hqcert.axes import ATTITUDE_AXES
 from hqcert.criteria.library import LEVEL_UNDEFINED, LEVEL_WORSE, evaluate, levels, load_criteria
 from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
-from hqcert.metrics.batch import batch_analytic_metrics
+from hqcert.metrics.batch import batch_analytic_metrics, closed_loop_poles
 from hqcert.metrics.modes import modes
-from hqcert.metrics.stability import closed_loop_poles
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
 from hqcert.model.linear_batch import LinearModelBatch
 from test_batch_metrics import BANDWIDTH_KEYS, HEAVE_KEYS, _perturbed

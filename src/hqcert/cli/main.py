@@ -531,7 +531,7 @@ def _cmd_bandwidth(args) -> int:
 
     from hqcert.axes import axis_of_channel, response_type
     from hqcert.metrics.analytic import closed_loop_bandwidth
-    from hqcert.metrics.stability import closed_loop_poles
+    from hqcert.metrics.batch import closed_loop_poles
 
     if not args.band[0] < args.band[1]:
         raise InputError(f"--band LO HI needs LO < HI, got {args.band[0]:g} {args.band[1]:g}")

@@ -44,7 +44,7 @@ def closed_loop_bandwidth(response, poles, **options) -> BandwidthResult:
         The attitude response, as for :func:`hqcert.metrics.bandwidth.bandwidth`.
     poles : array_like of complex
         Eigenvalues [1/s] of the closed loop (Padé-closed delays,
-        :func:`hqcert.metrics.stability.closed_loop_poles`), judged by the rule of
+        :func:`hqcert.metrics.batch.closed_loop_poles`), judged by the rule of
         :mod:`hqcert.metrics.stability`.
     **options
         Keyword arguments of :func:`~hqcert.metrics.bandwidth.bandwidth`.

@@ -40,7 +40,7 @@ from hqcert.metrics._batch_modes import closed_loop, loop_modes
 from hqcert.metrics._channel_plan import attitude_axes, channel_plan
 from hqcert.metrics._channels import Structure
 from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, RESPONSE_TYPES, _band
-from hqcert.metrics.modes import mode_numbers
+from hqcert.metrics.mode_numbers import mode_numbers
 from hqcert.metrics.stability import unstable_poles
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import positive_float
@@ -314,6 +314,26 @@ def model_evidence(
     fit, code = batch_heave_fit(plan.y, plan.grid, window)
     heave = {q: float(fit[q][0]) for q in HEAVE_QUANTITIES}
     return ModelEvidence(plan.spectra[0][0], heave, int(code[0]), plan.grid)
+
+
+def closed_loop_poles(model, pade_order: int = 3) -> np.ndarray:
+    """Eigenvalues [1/s] of a linear model with its delays Padé-closed at ``pade_order``.
+
+    Parameters
+    ----------
+    model : hqcert.model.linear.LinearModel
+    pade_order : int
+        Padé order of every delay (1..10), the assessment's ``settings.pade_order``.
+
+    Returns
+    -------
+    numpy.ndarray of complex
+        The eigenvalues the Monte Carlo's engine computes for the model (a batch of one,
+        :func:`model_evidence`), in no order: one stability decision on every path, judged by
+        :func:`hqcert.metrics.stability.unstable_poles`.
+    """
+    model.rational(pade_order)  # validates the order
+    return model_evidence(model, pade_order=pade_order).eigenvalues
 
 
 # ----------------------------------------------------------------------------- stages

@@ -38,7 +38,8 @@ from scipy.optimize import brentq, minimize_scalar
 from hqcert.axes import AXES
 from hqcert.dynamics.vehicle import STATE_INDEX
 from hqcert.errors import InputError
-from hqcert.metrics.stability import UNSTABLE_TEXT, closed_loop_poles, unstable_poles
+from hqcert.metrics.batch import closed_loop_poles
+from hqcert.metrics.stability import UNSTABLE_TEXT, unstable_poles
 from hqcert.model.linear import LinearModel
 from hqcert.validation import finite_float
 

@@ -23,13 +23,11 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
+from hqcert.metrics.mode_numbers import mode_numbers
 from hqcert.model.linear import LinearModel
 
 PARTICIPATION_MIN = 0.1
 DOMINANT_STATES_MAX = 4
-
-
-REAL_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -72,8 +70,8 @@ class Mode:
     ) -> Mode:
         """The mode of ``eigenvalue`` [1/s] with the given dominant states.
 
-        An imaginary part below ``REAL_TOLERANCE`` of the modulus is rounding of a repeated real
-        eigenvalue and is taken as zero.
+        An imaginary part below ``hqcert.metrics.mode_numbers.REAL_TOLERANCE`` of the modulus is
+        rounding of a repeated real eigenvalue and is taken as zero.
         """
         real, imag, omega_n, zeta = (float(x[0]) for x in mode_numbers(np.array([eigenvalue])))
         omega_d = abs(imag)
@@ -149,23 +147,6 @@ class ModeSet(Sequence):
         from hqcert import plots
 
         return plots.modes(self, ax)
-
-
-def mode_numbers(eigenvalues: np.ndarray):
-    """Real part [1/s], imaginary part [rad/s], natural frequency ωn [rad/s] and damping ζ [-]
-    of each eigenvalue (ζ NaN where ωn is 0), the one definition of every path.
-
-    An imaginary part below ``REAL_TOLERANCE`` of the modulus is rounding of a repeated real
-    eigenvalue and is taken as zero.
-    """
-    eigenvalues = np.asarray(eigenvalues, dtype=complex)
-    real, imag = eigenvalues.real.copy(), eigenvalues.imag.copy()
-    omega_n = np.abs(eigenvalues)
-    imag[np.abs(imag) <= REAL_TOLERANCE * omega_n] = 0.0
-    omega_n = np.where(imag == 0.0, np.abs(real), omega_n)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        zeta = np.where(omega_n > 0.0, -real / omega_n, np.nan)
-    return real, imag, omega_n, zeta
 
 
 def modes(model: LinearModel | control.StateSpace, *, pade_order: int = 3) -> list[Mode]:

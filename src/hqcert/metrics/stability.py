@@ -53,28 +53,6 @@ def unstable(eigenvalues) -> np.ndarray:
     return unstable_poles(eigenvalues).any(axis=-1)
 
 
-def closed_loop_poles(model, pade_order: int = 3) -> np.ndarray:
-    """Eigenvalues [1/s] of a linear model with its delays Padé-closed at ``pade_order``.
-
-    Parameters
-    ----------
-    model : hqcert.model.linear.LinearModel
-    pade_order : int
-        Padé order of every delay (1..10), the assessment's ``settings.pade_order``.
-
-    Returns
-    -------
-    numpy.ndarray of complex
-        The eigenvalues the Monte Carlo's engine computes for the model (a batch of one,
-        :func:`hqcert.metrics.batch.model_evidence`), in no order: one stability decision on
-        every path.
-    """
-    from hqcert.metrics.batch import model_evidence  # the batch engine judges with this rule
-
-    model.rational(pade_order)  # validates the order
-    return model_evidence(model, pade_order=pade_order).eigenvalues
-
-
 def unstable_text(poles) -> str | None:
     """Why the metrics of a closed loop with these eigenvalues are undefined (None if stable).
 

@@ -15,8 +15,8 @@ import numpy as np
 
 from hqcert.axes import ATTITUDE_AXES, axis_of_channel
 from hqcert.errors import InputError
+from hqcert.metrics.batch import closed_loop_poles
 from hqcert.metrics.identification import IdentifiedResponse
-from hqcert.metrics.stability import closed_loop_poles
 from hqcert.model.linear import LinearModel
 
 
