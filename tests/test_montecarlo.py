@@ -11,6 +11,7 @@ from scipy import stats
 
 from hqcert.criteria.library import levels, load_criteria
 from hqcert.errors import InputError
+from hqcert.metrics.batch import batch_analytic_metrics
 from hqcert.model.linear import LinearModel, Signal
 from hqcert.statistics import level_probabilities
 from hqcert.uncertainty import montecarlo
@@ -217,3 +218,66 @@ def test_sobol_indices_attribute_the_phase_delay_to_the_delay_alone():
     assert indices["delay[d_lon]"]["first"] == pytest.approx(1.0, abs=0.05)
     assert indices["B[theta,d_lon]"]["total"] == pytest.approx(0.0, abs=1e-6)
     assert result["evaluations"] == 128 * 4
+
+
+def test_an_axis_with_its_own_band_is_searched_in_it_exactly_as_alone():
+    # yaw searched in (0.1, 300), pitch in the default band: each column equals the batched
+    # metrics computed with that axis's band alone (the nominal check's band), bit for bit
+    spec = spec_of(samples=16, batch_size=16)
+    two_axes = LinearModel(
+        "two delayed integrators",
+        np.zeros((2, 2)),
+        np.diag([2.0, 3.0]),
+        np.eye(2),
+        np.zeros((2, 2)),
+        (Signal("theta", "rad"), Signal("psi", "rad")),
+        (Signal("d_lon", "%", 0.4), Signal("d_ped", "%", 0.01)),
+        (Signal("theta", "rad"), Signal("psi", "rad")),
+    )
+    parametric = from_linear(two_axes, spec.paths)
+    design = montecarlo.draw(spec, list(parametric.parameters), list(spec.paths))
+    types = (("pitch", "rate"), ("yaw", "rate"))
+    study = montecarlo.LinearStudy(
+        parametric, types, (0.1, 100.0), 300, 3, (), axis_bands=(("yaw", (0.1, 300.0)),)
+    )
+    frame = montecarlo.evaluate_linear(study, (0, design.values))
+    models = parametric.batch(design.values)
+    for axis, band in (("pitch", (0.1, 100.0)), ("yaw", (0.1, 300.0))):
+        alone = batch_analytic_metrics(
+            models, dict(types), band_rad_s=band, n_grid=300, pade_order=3
+        ).to_frame()
+        own = [c for c in frame.columns if c.startswith(f"{axis}.")]
+        assert own
+        pd.testing.assert_frame_equal(
+            frame[own].reset_index(drop=True), alone[own].reset_index(drop=True), check_exact=True
+        )
+    # psi = 3 e^(-0.01 s)/s: omega180 = pi/(2 * 0.01) = 157 rad/s, outside the default band
+    assert np.isnan(
+        batch_analytic_metrics(models, dict(types), n_grid=300).values["yaw.omega_180_rad_s"]
+    ).all()
+    assert frame["yaw.omega_180_rad_s"].to_numpy() == pytest.approx(np.pi / 0.02, rel=1e-9)
+    assert (
+        study.digest()
+        != montecarlo.LinearStudy(parametric, types, (0.1, 100.0), 300, 3, ()).digest()
+    )
+
+
+def test_two_bands_for_one_sampled_axis_are_refused():
+    from types import SimpleNamespace
+
+    from hqcert.assess.uncertainty import sampled_axis_bands
+
+    def check(id_, band):
+        return SimpleNamespace(
+            id=id_,
+            metric="bandwidth",
+            source="analytic",
+            axis="pitch",
+            condition="hover",
+            band_rad_s=band,
+        )
+
+    assert sampled_axis_bands([check("a", (0.1, 100.0)), check("b", (0.1, 100.0))]) == ()
+    assert sampled_axis_bands([check("a", (0.1, 300.0))]) == (("pitch", (0.1, 300.0)),)
+    with pytest.raises(InputError, match="must share one band_rad_s"):
+        sampled_axis_bands([check("a", (0.1, 100.0)), check("b", (0.1, 300.0))])

@@ -28,7 +28,13 @@ from hqcert.assess.results import (
     chart_data,
     limits_data,
 )
-from hqcert.assess.uncertainty import RunOptions, apply_overrides, run_uncertainty, with_probability
+from hqcert.assess.uncertainty import (
+    RunOptions,
+    apply_overrides,
+    run_uncertainty,
+    sampled_axis_bands,
+    with_probability,
+)
 from hqcert.axes import ATTITUDE_AXES, response_type
 from hqcert.criteria.library import (
     CriteriaLibrary,
@@ -210,6 +216,9 @@ def run_assessment(
     log = options.log
     spec = apply_overrides(plan.uncertainty, samples, seed, batch_size)
     plan = plan.model_copy(update={"uncertainty": spec})
+    if spec is not None:  # one search band per axis and condition, refused before any work
+        for condition in plan.conditions:
+            sampled_axis_bands([c for c in plan.checks if c.condition == condition.name])
     if library is None:
         user_criteria = [plan_path.parent / f for f in plan.criteria] + [Path(f) for f in criteria]
         library = load_criteria(overrides=user_criteria)

@@ -176,15 +176,14 @@ def run_uncertainty(
             design.distributions,
             joint_values=design.values[:INTERACTION_SAMPLES],
         )
-        bands = [b for c in checks if (b := kind_of(c).band_rad_s(c)) is not None]
-        bands = bands or [DEFAULT_BAND_RAD_S]
         study = montecarlo.LinearStudy(
             parametric,
             tuple(sorted(_response_types(aircraft).items())),
-            (min(b[0] for b in bands), max(b[1] for b in bands)),
+            DEFAULT_BAND_RAD_S,
             plan.settings.n_grid,
             plan.settings.pade_order,
             tuple(tracked[condition.name]),
+            axis_bands=sampled_axis_bands(checks),
         )
         store = None if options.store is None else options.store / safe_name(condition.name)
         label = f"Monte Carlo {condition.name}"
@@ -426,6 +425,34 @@ def sobol_study(study, design, spec, columns: dict) -> dict:
             for pid, f, t in zip(design.ids, first[k], total[k], strict=True)
         }
     return out
+
+
+def sampled_axis_bands(checks) -> tuple[tuple[str, tuple[float, float]], ...]:
+    """The search band of each attitude axis whose sampled checks do not use the default band.
+
+    Each axis is searched in the band of its own checks, so that a sample's numbers are those
+    the nominal check computes (one engine, one band).
+
+    Raises
+    ------
+    InputError
+        Two sampled checks of one axis and condition search different bands (the Monte Carlo
+        computes an axis once per sample).
+    """
+    bands: dict[str, tuple[float, float]] = {}
+    for check in checks:
+        if not _linear(check) or (band := kind_of(check).band_rad_s(check)) is None:
+            continue
+        band = (float(band[0]), float(band[1]))
+        if bands.setdefault(check.axis, band) != band:
+            raise InputError(
+                f"checks of the {check.axis} axis at condition {check.condition!r} search the "
+                f"bands {bands[check.axis]} and {band} rad/s; with uncertainty they must share "
+                "one band_rad_s (the Monte Carlo computes an axis once per sample)",
+                field=f"checks.{check.id}.band_rad_s",
+            )
+    default = tuple(float(x) for x in DEFAULT_BAND_RAD_S)
+    return tuple(sorted((axis, band) for axis, band in bands.items() if band != default))
 
 
 def _linear(check) -> bool:

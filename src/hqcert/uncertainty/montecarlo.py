@@ -85,7 +85,12 @@ def draw(spec: UncertaintySpec, parameters: list[Parameter], origins: list[str])
 
 @dataclass(frozen=True)
 class LinearStudy:
-    """What the batched linear metrics of a study need (sent once to every worker)."""
+    """What the batched linear metrics of a study need (sent once to every worker).
+
+    ``band_rad_s`` is the search band [rad/s] of every attitude axis but those of
+    ``axis_bands`` (``(axis, band)`` pairs), each searched in its own band: an axis's sampled
+    numbers are those the nominal check of the same band computes.
+    """
 
     parametric: ParametricModel
     response_types: tuple[tuple[str, str], ...]
@@ -93,26 +98,39 @@ class LinearStudy:
     n_grid: int
     pade_order: int
     tracked_modes: tuple[complex, ...]
+    axis_bands: tuple[tuple[str, tuple[float, float]], ...] = ()
 
     def digest(self) -> str:
         text = repr(
             (self.response_types, self.band_rad_s, self.n_grid, self.pade_order, self.tracked_modes)
         )
+        if self.axis_bands:
+            text += repr(self.axis_bands)
         return hashlib.sha256((self.parametric.digest() + text).encode()).hexdigest()
 
 
 def evaluate_linear(study: LinearStudy, batch: tuple[int, np.ndarray]) -> pd.DataFrame:
     """Linear metrics of one batch ``(first sample, values)``, one row per sample."""
     start, values = batch
-    metrics = batch_analytic_metrics(
-        study.parametric.batch(values),
-        dict(study.response_types),
-        band_rad_s=study.band_rad_s,
-        n_grid=study.n_grid,
-        pade_order=study.pade_order,
-        tracked_modes=study.tracked_modes,
-    )
-    frame = metrics.to_frame()
+    models = study.parametric.batch(values)
+    response_types = dict(study.response_types)
+
+    def metrics(band: tuple[float, float], axes) -> pd.DataFrame:
+        return batch_analytic_metrics(
+            models,
+            {axis: response_types[axis] for axis in axes},
+            band_rad_s=band,
+            n_grid=study.n_grid,
+            pade_order=study.pade_order,
+            tracked_modes=study.tracked_modes,
+        ).to_frame()
+
+    frame = metrics(study.band_rad_s, response_types)
+    for band in dict.fromkeys(band for _, band in study.axis_bands):
+        axes = [axis for axis, b in study.axis_bands if b == band]
+        other = metrics(band, axes)
+        own = [c for c in other.columns if c.split(".", 1)[0] in axes]
+        frame[own] = other[own]
     frame.index = pd.RangeIndex(start, start + len(frame), name="sample")
     return frame
 
