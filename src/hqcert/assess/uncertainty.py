@@ -33,6 +33,7 @@ from hqcert.criteria.similarity import AS_FULL_SIZE, load_similarity
 from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
 from hqcert.levels import LEVEL_UNDEFINED
+from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.files import validation_error_to_input_error
 from hqcert.statistics import level_probabilities, rank_correlations, summary
 from hqcert.uncertainty import montecarlo
@@ -345,6 +346,7 @@ MUAD_SAMPLES = 100
 MUAD_GRID_RAD_S = np.logspace(np.log10(0.5), np.log10(30.0), 60)
 
 
+@one_blas_thread
 def muad_envelopes(parametric, design, n_samples: int = MUAD_SAMPLES) -> dict:
     """Per attitude axis, the envelope of the sampled responses against the nominal, judged by
     the MUAD boundaries (provisional): the credibility of the uncertain model per axis.

@@ -24,6 +24,7 @@ from hqcert.metrics._channels import (
     exact_delays,
     needed_entries,
 )
+from hqcert.metrics.threads import one_blas_thread
 
 GAIN_MARGIN_DB = 6.0
 PHASE_MARGIN_DEG = 45.0
@@ -141,6 +142,7 @@ class OneResponse:
         return self(omega_rad_s)
 
 
+@one_blas_thread
 @np.errstate(divide="ignore", invalid="ignore")  # unusable responses give NaN, with a code
 def batch_bandwidth(
     responses: AttitudeResponses | OneResponse,

@@ -47,6 +47,7 @@ from hqcert.metrics._batch_bandwidth import (
 )
 from hqcert.metrics._channel_plan import attitude_axes, channel_plan
 from hqcert.metrics._channels import Structure
+from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.linear import ChannelResponse
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import finite_float
@@ -158,6 +159,7 @@ class BandwidthResult:
         return plots.bandwidth(self, ax)
 
 
+@one_blas_thread
 def bandwidth(
     response,
     *,

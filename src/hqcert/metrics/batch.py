@@ -42,6 +42,7 @@ from hqcert.metrics._channels import Structure
 from hqcert.metrics.bandwidth import DEFAULT_BAND_RAD_S, RESPONSE_TYPES, _band
 from hqcert.metrics.mode_numbers import mode_numbers
 from hqcert.metrics.stability import unstable_poles
+from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.validation import positive_float
 
@@ -160,6 +161,7 @@ class BatchMetrics:
         return frame
 
 
+@one_blas_thread
 def batch_analytic_metrics(
     batch: LinearModelBatch,
     response_types: Mapping[str, str],
@@ -170,6 +172,7 @@ def batch_analytic_metrics(
     tracked_modes: Sequence[complex] | None = None,
     heave_fit_window_s: float = 5.0,
     heave_dt_s: float = 0.02,
+    axis_bands: Mapping[str, tuple[float, float]] | None = None,
 ) -> BatchMetrics:
     """Bandwidths, phase delays, heave fit and tracked modes of every sample of a batch.
 
@@ -194,6 +197,11 @@ def batch_analytic_metrics(
         Heave fit window after the step [s].
     heave_dt_s : float
         Sample time of the heave step response [s].
+    axis_bands : mapping of str to (float, float), optional
+        Search band [rad/s] of the axes named, instead of ``band_rad_s``. Each band is
+        searched over every attitude channel, as a call with that ``band_rad_s`` does, so an
+        axis's numbers are those of that call bit for bit; the modes and the heave fit are
+        computed once.
 
     Returns
     -------
@@ -224,6 +232,15 @@ def batch_analytic_metrics(
                 field=f"response_types.{axis}",
             )
     band = _band(band_rad_s)
+    bands = {axis: band for axis in response_types}
+    for axis, axis_band in (axis_bands or {}).items():
+        if axis not in ATTITUDE_AXES:
+            raise InputError(
+                f"unknown axis {axis!r}; available: {', '.join(ATTITUDE_AXES)}",
+                field="axis_bands",
+            )
+        if axis in bands:
+            bands[axis] = _band(axis_band)
     if isinstance(n_grid, bool) or not isinstance(n_grid, int | np.integer) or n_grid < 2:
         raise InputError(f"n_grid must be an integer >= 2, got {n_grid!r}", field="n_grid")
     if isinstance(pade_order, bool) or not isinstance(pade_order, int | np.integer):
@@ -243,11 +260,9 @@ def batch_analytic_metrics(
         nominal.output_index(ATTITUDE_AXES[axis][0])
         nominal.input_index(ATTITUDE_AXES[axis][1])
     axes = attitude_axes(nominal, response_types)
-    plan = _Plan(
-        batch, structure, axes, int(pade_order), tracked, window, dt, wanted=set(response_types)
-    )
+    plan = _Plan(batch, structure, axes, int(pade_order), tracked, window, dt, wanted=bands)
     for lo in range(0, n_s, CHUNK):
-        plan.run(slice(lo, min(n_s, lo + CHUNK)), band, int(n_grid))
+        plan.run(slice(lo, min(n_s, lo + CHUNK)), int(n_grid))
     values, codes, diagnostics = plan.results()
     return BatchMetrics(
         values=values,
@@ -281,6 +296,7 @@ class ModelEvidence:
     heave_grid: dict | None
 
 
+@one_blas_thread
 def model_evidence(
     model,
     *,
@@ -307,8 +323,8 @@ def model_evidence(
     axes = attitude_axes(model, {})
     window = positive_float(heave_fit_window_s, "heave_fit_window_s")
     dt = positive_float(heave_dt_s, "heave_dt_s")
-    plan = _Plan(batch, structure, axes, int(pade_order), (), window, dt, wanted=set())
-    plan.run(slice(0, 1), None, None)
+    plan = _Plan(batch, structure, axes, int(pade_order), (), window, dt, wanted={})
+    plan.run(slice(0, 1), None)
     if not plan.has_heave:
         return ModelEvidence(plan.spectra[0][0], None, R.HEAVE_NO_CHANNEL, None)
     fit, code = batch_heave_fit(plan.y, plan.grid, window)
@@ -342,7 +358,7 @@ class _Plan:
 
     def __init__(self, batch, structure, axes, order, tracked, window, dt, wanted):
         nominal = batch.nominal
-        self.wanted = wanted
+        self.wanted = wanted  # band of each asked axis
         self.spectra: list[np.ndarray] = []
         self.batch, self.structure, self.axes, self.order = batch, structure, axes, order
         self.tracked = tracked
@@ -368,7 +384,7 @@ class _Plan:
         tau = batch.internal_delay_s
         self.signature = tau > 0.0 if structure.k else np.zeros((n_s, 0), bool)
 
-    def run(self, part: slice, band, n_grid) -> None:
+    def run(self, part: slice, n_grid) -> None:
         """Compute the samples ``part`` (a slice of the batch)."""
         b = self.batch
         A, B, C, D = b.A[part], b.B[part], b.C[part], b.D[part]
@@ -385,11 +401,14 @@ class _Plan:
                 self.pairs,
                 model=model,
             )
-            result, code, _ = batch_bandwidth(responses, self.kinds, band, n_grid, GRID_CHUNK)
-            for a in range(len(self.axes)):
-                for quantity in QUANTITIES:
-                    self.bandwidth[a].setdefault(quantity, []).append(result[a][quantity])
-                    self.bandwidth_codes[a].setdefault(quantity, []).append(code[a][quantity])
+            for band in dict.fromkeys(self.wanted.values()):
+                result, code, _ = batch_bandwidth(responses, self.kinds, band, n_grid, GRID_CHUNK)
+                for a, (axis, *_) in enumerate(self.axes):
+                    if self.wanted.get(axis) != band:
+                        continue
+                    for quantity in QUANTITIES:
+                        self.bandwidth[a].setdefault(quantity, []).append(result[a][quantity])
+                        self.bandwidth_codes[a].setdefault(quantity, []).append(code[a][quantity])
         index = np.arange(part.start, part.stop)
         signature = self.signature[part]
         patterns, which = np.unique(signature, axis=0, return_inverse=True)

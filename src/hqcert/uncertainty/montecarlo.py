@@ -112,25 +112,15 @@ class LinearStudy:
 def evaluate_linear(study: LinearStudy, batch: tuple[int, np.ndarray]) -> pd.DataFrame:
     """Linear metrics of one batch ``(first sample, values)``, one row per sample."""
     start, values = batch
-    models = study.parametric.batch(values)
-    response_types = dict(study.response_types)
-
-    def metrics(band: tuple[float, float], axes) -> pd.DataFrame:
-        return batch_analytic_metrics(
-            models,
-            {axis: response_types[axis] for axis in axes},
-            band_rad_s=band,
-            n_grid=study.n_grid,
-            pade_order=study.pade_order,
-            tracked_modes=study.tracked_modes,
-        ).to_frame()
-
-    frame = metrics(study.band_rad_s, response_types)
-    for band in dict.fromkeys(band for _, band in study.axis_bands):
-        axes = [axis for axis, b in study.axis_bands if b == band]
-        other = metrics(band, axes)
-        own = [c for c in other.columns if c.split(".", 1)[0] in axes]
-        frame[own] = other[own]
+    frame = batch_analytic_metrics(
+        study.parametric.batch(values),
+        dict(study.response_types),
+        band_rad_s=study.band_rad_s,
+        n_grid=study.n_grid,
+        pade_order=study.pade_order,
+        tracked_modes=study.tracked_modes,
+        axis_bands=dict(study.axis_bands),
+    ).to_frame()
     frame.index = pd.RangeIndex(start, start + len(frame), name="sample")
     return frame
 

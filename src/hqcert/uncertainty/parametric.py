@@ -25,6 +25,7 @@ from scipy.interpolate import CubicSpline
 from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import AnalysisError, InputError
+from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.linear import LinearModel
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.model.load import Aircraft
@@ -101,15 +102,20 @@ class ParametricModel:
         """The change of each matrix from the nominal for a batch of values, (n_s, *shape)."""
         values = np.asarray(values, dtype=float)
         deviation = values - self.nominal_values
-        out = {name: np.einsum("sd,dij->sij", deviation, self.gradients[name]) for name in MATRICES}
+        out = {
+            name: np.ascontiguousarray(np.einsum("sd,dij->sij", deviation, self.gradients[name]))
+            for name in MATRICES
+        }
         for j, curve in enumerate(self.curves):
             if curve is None:
                 continue
             nodes, node_changes = curve
             for name in MATRICES:
-                shape = node_changes[name].shape[1:]
-                spline = CubicSpline(nodes, node_changes[name].reshape(len(nodes), -1), axis=0)
-                out[name] += spline(values[:, j]).reshape(-1, *shape)
+                flat = node_changes[name].reshape(len(nodes), -1)
+                moved = np.flatnonzero(flat.any(axis=0))  # the other entries never change
+                if moved.size:
+                    spline = CubicSpline(nodes, flat[:, moved], axis=0)
+                    out[name].reshape(values.shape[0], -1)[:, moved] += spline(values[:, j])
         return out
 
     def batch(self, values: np.ndarray) -> LinearModelBatch:
@@ -173,6 +179,7 @@ def resolve(aircraft: Aircraft, paths: tuple[str, ...]) -> tuple[list[Parameter]
     return parameters, origins
 
 
+@one_blas_thread
 def from_aircraft(
     aircraft: Aircraft,
     condition: TrimCondition,
