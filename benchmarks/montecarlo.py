@@ -138,7 +138,7 @@ def main() -> None:
     sub = dataclasses.replace(
         design,
         ids=tuple(design.ids[j] for j in columns),
-        values=design.values[:n_q, columns],
+        held=design.values[:n_q, columns],
         distributions=tuple(design.distributions[j] for j in columns),
     )
     point = trim(aircraft, TrimCondition())

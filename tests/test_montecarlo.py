@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -281,3 +282,70 @@ def test_two_bands_for_one_sampled_axis_are_refused():
     assert sampled_axis_bands([check("a", (0.1, 300.0))]) == (("pitch", (0.1, 300.0)),)
     with pytest.raises(InputError, match="must share one band_rad_s"):
         sampled_axis_bands([check("a", (0.1, 100.0)), check("b", (0.1, 300.0))])
+
+
+def _judged_study(samples: int):
+    """The delayed-integrator study with a bandwidth check judged per batch."""
+    from hqcert.assess.uncertainty import Judge
+    from hqcert.criteria.similarity import AS_FULL_SIZE
+
+    study, design = study_of(spec_of(samples=samples, sampler="sobol"))
+    columns = {"omega_bw_rad_s": "pitch.omega_bw_rad_s", "tau_p_s": "pitch.tau_p_s"}
+    judge = Judge("bw", load_criteria().get(CHART), columns, AS_FULL_SIZE)
+    return study, design, judge
+
+
+def test_streamed_statistics_equal_those_of_the_whole_frame(tmp_path, monkeypatch):
+    """A study read back from its store a column at a time, judged batch by batch, gives the
+    numbers of the whole frame in memory: summaries, Level codes, P(Level), judged values; the
+    kept values and the drivers stop at the per-sample limit."""
+    from hqcert.assess import uncertainty as assess_mc
+
+    study, design, judge = _judged_study(300)
+    frame = montecarlo.run(montecarlo.evaluate_linear, study, design, batch_size=300)
+    whole_levels, whole_values = judge(frame)
+    monkeypatch.setattr(assess_mc, "PER_SAMPLE_LIMIT", 100)
+    batches = montecarlo.stream(
+        montecarlo.evaluate_linear,
+        study,
+        design,
+        batch_size=35,
+        store=tmp_path,
+        consume=functools.partial(assess_mc.judge_batch, (judge,)),
+        hold=False,
+    )
+    assert batches.frames is None and len(batches.partials) == 9
+    assert assess_mc.metric_summary(batches) == assess_mc.metric_summary(frame)
+    judged = assess_mc.merge_judged(batches.partials)
+    levels_, values = judged["bw"]
+    np.testing.assert_array_equal(levels_, whole_levels)
+    np.testing.assert_array_equal(judged["unstable"], frame["unstable"].to_numpy())
+    for q, v in values.items():
+        np.testing.assert_array_equal(v, whole_values[q][:100])
+    unstable = frame["unstable"].to_numpy()
+    expected = level_probabilities(whole_levels, 0.025, unstable).to_dict()
+    assert level_probabilities(levels_, 0.025, judged["unstable"]).to_dict() == expected
+    assert {1, 2} <= set(np.unique(levels_))  # the check straddles the Level 1/2 line
+
+
+def test_no_more_batches_are_in_flight_than_the_limit():
+    from hqcert.uncertainty.executors import run_batches
+
+    taken, yielded = [], []
+
+    def batches():
+        for i in range(12):
+            taken.append(i)
+            yield i, i
+
+    for key, result in run_batches(
+        _square, None, batches(), executor="process", workers=2, in_flight=3
+    ):
+        yielded.append(key)
+        assert result == key * key
+        assert len(taken) - len(yielded) <= 2  # three taken at most, one of them just yielded
+    assert sorted(yielded) == list(range(12))
+
+
+def _square(shared, batch):
+    return batch * batch

@@ -160,6 +160,24 @@ def test_sampled_marginals_match_their_distribution(sampler):
         assert stats.kstest(values[:, j], dist.cdf).pvalue > 0.01
 
 
+@pytest.mark.parametrize("sampler", ["sobol", "lhs", "random"])
+def test_rows_drawn_alone_are_those_of_the_whole_design(sampler):
+    """A batch draws only its sample range (Sobol fast-forward, PCG64 advance); its rows, through
+    the copula and the inverse CDFs, equal those rows of the whole design bit for bit."""
+    matrix = np.array([[1.0, 0.6, 0.0], [0.6, 1.0, 0.3], [0.0, 0.3, 1.0]])
+    dists = [stats.norm(2.0, 0.3), stats.uniform(0.1, 0.2), stats.lognorm(0.2, scale=1.5)]
+
+    def values(rows=None):
+        points = unit_design(sampler, 1000, 3, seed_streams(4)["design"], rows=rows)
+        return to_values(correlate(points, matrix), dists)
+
+    whole = values()
+    for start, stop in ((0, 1), (1, 2), (0, 1000), (3, 17), (511, 513), (999, 1000), (5, 5)):
+        np.testing.assert_array_equal(values((start, stop)), whole[start:stop])
+    with pytest.raises(ValueError, match="outside a design"):
+        values((10, 1001))
+
+
 def test_gaussian_copula_gives_the_rank_correlation_of_its_rho():
     rho = 0.6
     matrix = np.array([[1.0, rho], [rho, 1.0]])

@@ -8,8 +8,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hqcert.assess.uncertainty import _check_probability
+from hqcert.assess.uncertainty import _check_probability, _judges, judge_batch, merge_judged
 from hqcert.criteria.library import load_criteria
+from hqcert.criteria.similarity import AS_FULL_SIZE
 from hqcert.levels import LEVEL_UNDEFINED
 from hqcert.metrics.stability import UNSTABLE_REAL_PART_1_S, unstable
 from hqcert.statistics import level_probabilities
@@ -75,9 +76,9 @@ def test_a_gated_check_fails_when_unstable_samples_push_p_below_the_confidence(n
             ],
         }
     )
-    result = _check_probability(
-        check, load_criteria(), _bandwidth_frame(n, n_unstable), {}, design, spec
-    )
+    judges = _judges([check], load_criteria(), {}, AS_FULL_SIZE)
+    judged = merge_judged([judge_batch(judges, _bandwidth_frame(n, n_unstable))])
+    result = _check_probability(check, judged, {}, design, design.values, spec)
     assert result.meets_confidence is meets
     assert (result.levels[:n_unstable] == LEVEL_UNDEFINED).all()
     assert (result.levels[n_unstable:] == 1).all()

@@ -7,6 +7,13 @@ fit) are evaluated on the batched linear models; the nonlinear checks (quickness
 power) through the batched integrator when every parameter varies in the nonlinear model
 (inertias and motor time constants), otherwise they say why they carry no probability.
 
+Each batch of linear metrics is judged as it finishes: every check's per-sample Level code is
+kept (one byte per sample), the judged values and the design rows only for the first
+:data:`PER_SAMPLE_LIMIT` samples (figures, rank-correlation drivers). A study of at most
+:data:`PER_SAMPLE_LIMIT` samples holds its metric frames (and writes them as CSV); a larger one
+writes its batches to the store (the ``--resume`` folder, or a temporary one) and reads its
+metric summaries back a column at a time, so memory does not grow with the batches.
+
 A check's probability verdict: ``P(Level ≤ required) ≥ confidence`` (the point estimate; its
 95 % Wilson interval is reported beside it). A gated check passes when its nominal Level and its
 probability both meet the requirement.
@@ -14,9 +21,11 @@ probability both meet the requirement.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import math
+import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -45,6 +54,10 @@ from hqcert.uncertainty.store import open_store
 
 #: Joint samples at which the additive parametric model is checked against exact models.
 INTERACTION_SAMPLES = 4
+
+#: Studies up to this many samples hold every sample's metrics (and write them as CSV); in
+#: larger ones the judged values and design rows of the first this-many samples are kept.
+PER_SAMPLE_LIMIT = 20_000
 
 
 @dataclass(frozen=True)
@@ -78,6 +91,7 @@ class CheckProbability:
             "probabilities": self.probabilities,
             "meets_confidence": self.meets_confidence,
             "drivers_spearman": [list(d) for d in self.drivers],
+            "drivers_samples": None if self.values is None else _kept(self.values),
             "reason": self.reason,
         }
 
@@ -94,6 +108,14 @@ class UncertaintyResults:
     options: RunOptions
     sobol: dict = dataclasses.field(default_factory=dict)
     envelopes: dict = dataclasses.field(default_factory=dict)
+    summaries: dict[str, dict] = dataclasses.field(default_factory=dict)
+    stores: dict[str, dict] = dataclasses.field(default_factory=dict)
+
+    @property
+    def per_sample_files(self) -> bool:
+        """Whether the per-sample CSV files are written (studies of at most
+        :data:`PER_SAMPLE_LIMIT` samples)."""
+        return self.design.n_samples <= PER_SAMPLE_LIMIT
 
     def to_dict(self) -> dict:
         return {
@@ -109,15 +131,11 @@ class UncertaintyResults:
             "parameters": [p.model_dump(exclude_defaults=True) for p in self.spec.parameters],
             "parameter_ids": list(self.design.ids),
             "model_error": self.model_error,
-            "metrics": {
-                condition: metric_summary(frame) for condition, frame in self.metrics.items()
-            },
+            "metrics": self.summaries,
             "executor": self.options.executor,
-            "resume": {
-                name: frame.attrs["store"]
-                for name, frame in self.metrics.items()
-                if "store" in frame.attrs
-            },
+            "resume": self.stores,
+            "per_sample_files": self.per_sample_files,
+            "kept_samples": min(self.design.n_samples, PER_SAMPLE_LIMIT),
             "sobol_indices": self.sobol,
             "muad_envelopes": self.envelopes,
         }
@@ -131,8 +149,11 @@ class UncertaintyResults:
             File name → CSV text (``\\n`` line ends): ``mc-samples-seed<seed>.csv`` (one row per
             sample, one column per parameter id), ``mc-metrics-<condition>-seed<seed>.csv`` per
             metric frame, ``mc-levels-seed<seed>.csv`` (per check the sampled Level code: 1, 2, 3,
-            4 worse than Level 3, 0 undefined; empty past a check's last sample).
+            4 worse than Level 3, 0 undefined; empty past a check's last sample); none for a study
+            of more than :data:`PER_SAMPLE_LIMIT` samples (its batches are in the store).
         """
+        if not self.per_sample_files:
+            return {}
         seed = self.spec.seed
         files = {f"mc-samples-seed{seed}.csv": self.design.frame().to_csv(lineterminator="\n")}
         for condition, frame in self.metrics.items():
@@ -159,7 +180,10 @@ def run_uncertainty(
         open_store(options.store)
     parameters, origins = resolve(aircraft, spec.paths)
     design = montecarlo.draw(spec, parameters, origins)
+    kept_rows = design.rows(0, PER_SAMPLE_LIMIT)
     metrics, model_error, tracked, sobol, envelopes = {}, {}, {}, {}, {}
+    summaries, stores, judged = {}, {}, {}
+    similarity = load_similarity(plan.similarity)
     for condition in plan.conditions:
         checks = [c for c in plan.checks if c.condition == condition.name]
         if not any(_linear(c) for c in checks):
@@ -175,7 +199,7 @@ def run_uncertainty(
             condition.trim_condition(),
             parameters,
             design.distributions,
-            joint_values=design.values[:INTERACTION_SAMPLES],
+            joint_values=design.rows(0, INTERACTION_SAMPLES),
         )
         study = montecarlo.LinearStudy(
             parametric,
@@ -190,22 +214,33 @@ def run_uncertainty(
         label = f"Monte Carlo {condition.name}"
         batch = spec.batch_samples()
         options.log.stage(_study_line(label, "linear models", spec.samples, batch))
-        metrics[condition.name] = montecarlo.run(
-            montecarlo.evaluate_linear,
-            study,
-            design,
-            batch_size=batch,
-            executor=options.executor,
-            scheduler=options.scheduler,
-            workers=options.workers,
-            store=store,
-            progress=functools.partial(options.log.bar, label=label),
-        )
+        tracked[condition.name] = {k: tracked[condition.name].index(v) for k, v in modes.items()}
+        judges = _judges(checks, library, tracked[condition.name], similarity)
+        hold = design.n_samples <= PER_SAMPLE_LIMIT
+        with _batch_folder(store, hold) as folder:
+            batches = montecarlo.stream(
+                montecarlo.evaluate_linear,
+                study,
+                design,
+                batch_size=batch,
+                executor=options.executor,
+                scheduler=options.scheduler,
+                workers=options.workers,
+                store=folder,
+                progress=functools.partial(options.log.bar, label=label),
+                consume=functools.partial(judge_batch, judges),
+                hold=hold,
+            )
+            summaries[condition.name] = metric_summary(batches)
+            if hold:
+                metrics[condition.name] = batches.frame()
+        if store is not None:
+            stores[condition.name] = batches.saved.summary()
+        judged[condition.name] = merge_judged(batches.partials)
         model_error[condition.name] = {
             "curve_error": dict(zip(parametric.ids, parametric.curve_error, strict=True)),
             "interaction_error": parametric.interaction_error,
         }
-        tracked[condition.name] = {k: tracked[condition.name].index(v) for k, v in modes.items()}
         envelopes[condition.name] = muad_envelopes(parametric, design)
         if spec.sensitivity.sobol:
             columns = {
@@ -215,7 +250,6 @@ def run_uncertainty(
             }
             sobol[condition.name] = sobol_study(study, design, spec, columns)
     flown = _sampled_quickness(plan, aircraft, evidence, design, spec, options)
-    similarity = load_similarity(plan.similarity)
     results = {}
     for check in plan.checks:
         if check.id in flown:
@@ -225,18 +259,32 @@ def run_uncertainty(
             continue
         results[check.id] = _check_probability(
             check,
-            library,
-            metrics.get(check.condition),
+            judged.get(check.condition),
             tracked.get(check.condition, {}),
             design,
+            kept_rows,
             spec,
-            similarity,
         )
     for check_id, frame in flown.items():
-        metrics[f"quickness-{check_id}"] = frame
+        name = f"quickness-{check_id}"
+        metrics[name] = frame
+        summaries[name] = metric_summary(frame)
+        if "store" in frame.attrs:
+            stores[name] = frame.attrs["store"]
     return UncertaintyResults(
-        spec, design, metrics, model_error, results, options, sobol, envelopes
+        spec, design, metrics, model_error, results, options, sobol, envelopes, summaries, stores
     )
+
+
+@contextlib.contextmanager
+def _batch_folder(store: Path | None, hold: bool):
+    """The folder a study's batches are saved in: ``store``, none for a study held in memory,
+    a temporary folder (removed afterwards) for a larger study without a store."""
+    if store is not None or hold:
+        yield store
+        return
+    with tempfile.TemporaryDirectory(prefix="hqcert-batches-") as folder:
+        yield Path(folder)
 
 
 def _study_line(label: str, model: str, samples: int, batch: int) -> str:
@@ -244,19 +292,31 @@ def _study_line(label: str, model: str, samples: int, batch: int) -> str:
     return f"{label} on the {model}: {samples} samples in {batches} batches of {batch}"
 
 
-def metric_summary(frame: pd.DataFrame) -> dict:
+def metric_summary(frame: pd.DataFrame | montecarlo.Batches) -> dict:
     """Per numeric metric column, :func:`~hqcert.statistics.summary` over the stable samples
     (the metrics of an unstable closed loop are not meaningful); ``max_real_part_1_s`` over
-    every sample."""
-    unstable = (
-        frame["unstable"].to_numpy(dtype=bool)
-        if "unstable" in frame
-        else np.zeros(len(frame), dtype=bool)
-    )
+    every sample.
+
+    ``frame``: one row per sample, or a study's batches (read one column at a time: memory of
+    a few columns of the study, 8 bytes per sample each).
+    """
+    if isinstance(frame, pd.DataFrame):
+        names = list(frame.select_dtypes(include="number", exclude="bool").columns)
+        has_unstable = "unstable" in frame
+
+        def column(name: str) -> np.ndarray:
+            return frame[name].to_numpy()
+
+    else:
+        names, column = frame.column_names(), frame.column
+        has_unstable = "unstable" in frame.batch(frame.starts[0])
+    unstable = column("unstable").astype(bool) if has_unstable else None
     out = {}
-    for column in frame.select_dtypes(include="number", exclude="bool").columns:
-        values = frame[column].to_numpy(dtype=float)
-        out[column] = summary(values if column == "max_real_part_1_s" else values[~unstable])
+    for name in names:
+        values = np.asarray(column(name), dtype=float)
+        if unstable is not None and name != "max_real_part_1_s":
+            values = values[~unstable]
+        out[name] = summary(values)
     return out
 
 
@@ -269,7 +329,7 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
     subset = dataclasses.replace(
         design,
         ids=tuple(design.ids[j] for j in columns),
-        values=design.values[:n, columns],
+        held=design.rows(0, n)[:, columns],
         distributions=tuple(design.distributions[j] for j in columns),
     )
     out = {}
@@ -323,7 +383,7 @@ def _quickness_probability(
     at_least = stats.at_least[str(check.required_level)]
     n = sampled.size
     quick = {c: frame[c].to_numpy() for c in frame.columns if c.endswith("quickness_per_s")}
-    drivers = _drivers(dataclasses.replace(design, values=design.values[:n]), sampled, quick)
+    drivers = _drivers(design.ids, design.rows(0, n), quick)
     held = [i for i in design.ids if not nonlinear_path(i)]
     source = f"nonlinear model (batched integrator), first {n} samples"
     if held:
@@ -356,7 +416,7 @@ def muad_envelopes(parametric, design, n_samples: int = MUAD_SAMPLES) -> dict:
     nominal lies inside every MUAD boundary at every frequency.
     """
     omega = MUAD_GRID_RAD_S
-    batch = parametric.batch(design.values[:n_samples])
+    batch = parametric.batch(design.rows(0, n_samples))
     out = {}
     for axis, (output, pilot) in ATTITUDE_AXES.items():
         nominal = parametric.nominal.siso_response(output, pilot)(omega)
@@ -471,10 +531,73 @@ def _response_types(aircraft) -> dict[str, str]:
 _COLUMN_TRANSFORM = {"omega_d_rad_s": np.abs}
 
 
-def _check_probability(
-    check, library, frame, tracked, design, spec, similarity=AS_FULL_SIZE
-) -> CheckProbability:
-    """P(Level) of a linear-model check; the sampled values judged (and kept) at full scale."""
+@dataclass(frozen=True)
+class Judge:
+    """How one sampled linear check judges a batch: its criterion, the metric column of each
+    criterion input, and the similarity rule (values judged at full scale)."""
+
+    check_id: str
+    criterion: object
+    columns: dict[str, str]
+    similarity: object
+
+    def __call__(self, frame: pd.DataFrame) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """Per-sample Level codes and judged (full-scale) values of the batch ``frame``."""
+        unstable = frame["unstable"].to_numpy(dtype=bool)
+        values = self.similarity.full_scale(
+            {
+                q: np.where(
+                    unstable,
+                    np.nan,
+                    _COLUMN_TRANSFORM.get(q, np.asarray)(frame[self.columns[q]].to_numpy(float)),
+                )
+                for q in self.criterion.inputs
+            }
+        )
+        return sampled_levels(self.criterion, values, unstable), values
+
+
+def _judges(checks, library, tracked, similarity) -> tuple[Judge, ...]:
+    """The judges of the checks sampled on the linear models (those with sample columns)."""
+    out = []
+    for check in checks:
+        if not _linear(check):
+            continue
+        columns = kind_of(check).sample_columns(check, tracked)
+        if not isinstance(columns, str):
+            out.append(Judge(check.id, library.get(check.criterion), columns, similarity))
+    return tuple(out)
+
+
+def judge_batch(judges: tuple[Judge, ...], frame: pd.DataFrame) -> dict:
+    """One batch judged: its unstable flags, and per check its Level codes and judged values
+    (values only for samples below :data:`PER_SAMPLE_LIMIT`)."""
+    keep = max(0, PER_SAMPLE_LIMIT - int(frame.index[0]))
+    out = {"unstable": frame["unstable"].to_numpy(dtype=bool)}
+    for judge in judges:
+        sampled, values = judge(frame)
+        out[judge.check_id] = (sampled, {q: v[:keep] for q, v in values.items()})
+    return out
+
+
+def merge_judged(partials: list[dict]) -> dict:
+    """The batches' :func:`judge_batch` results joined in sample order."""
+    out = {"unstable": np.concatenate([p["unstable"] for p in partials])}
+    for check_id in (k for k in partials[0] if k != "unstable"):
+        pieces = [p[check_id] for p in partials]
+        values = {q: np.concatenate([v[q] for _, v in pieces]) for q in pieces[0][1]}
+        out[check_id] = (np.concatenate([levels for levels, _ in pieces]), values)
+    return out
+
+
+def _kept(values: dict) -> int:
+    """Samples of the judged values kept (all of a small study)."""
+    return min((len(v) for v in values.values()), default=0)
+
+
+def _check_probability(check, judged, tracked, design, kept_rows, spec) -> CheckProbability:
+    """P(Level) of a linear-model check from its judged batches (:func:`merge_judged`);
+    ``kept_rows`` are the first rows of ``design``."""
     kind = kind_of(check)
     if not _linear(check):
         why = kind.not_sampled_reason(check)
@@ -482,22 +605,10 @@ def _check_probability(
     columns = kind.sample_columns(check, tracked)
     if isinstance(columns, str):
         return CheckProbability(check.id, "none", None, None, None, None, (), columns)
-    criterion = library.get(check.criterion)
-    unstable = frame["unstable"].to_numpy(dtype=bool)
-    values = similarity.full_scale(
-        {
-            q: np.where(
-                unstable,
-                np.nan,
-                _COLUMN_TRANSFORM.get(q, np.asarray)(frame[columns[q]].to_numpy(float)),
-            )
-            for q in criterion.inputs
-        }
-    )
-    sampled = sampled_levels(criterion, values, unstable)
-    stats = level_probabilities(sampled, spec.convergence_half_width, unstable)
+    sampled, values = judged[check.id]
+    stats = level_probabilities(sampled, spec.convergence_half_width, judged["unstable"])
     at_least = stats.at_least[str(check.required_level)]
-    drivers = _drivers(design, sampled, values)
+    drivers = _drivers(design.ids, kept_rows[: _kept(values)], values)
     source = kind.sample_source(check)
     return CheckProbability(
         check.id,
@@ -530,12 +641,13 @@ def sampled_levels(criterion, values: dict, unstable: np.ndarray) -> np.ndarray:
     return np.where(unstable, LEVEL_UNDEFINED, levels(criterion, values)).astype(np.int8)
 
 
-def _drivers(design, sampled: np.ndarray, values: dict) -> tuple[tuple[str, float], ...]:
-    """Parameters ranked by |Spearman correlation| with the metric that drives the Level."""
+def _drivers(ids, rows: np.ndarray, values: dict) -> tuple[tuple[str, float], ...]:
+    """Parameters (``ids``, the columns of the design ``rows``) ranked by |Spearman
+    correlation| with the metric that drives the Level (``values``, one per row)."""
     best: dict[str, float] = {}
     for series in values.values():
-        rho = rank_correlations(design.values, np.asarray(series, dtype=float))
-        for name, r in zip(design.ids, rho, strict=True):
+        rho = rank_correlations(rows, np.asarray(series, dtype=float))
+        for name, r in zip(ids, rho, strict=True):
             if np.isfinite(r) and abs(r) > abs(best.get(name, 0.0)):
                 best[name] = float(r)
     ranked = sorted(best.items(), key=lambda kv: -abs(kv[1]))

@@ -94,6 +94,14 @@ def _threshold_boundaries(limits: dict | None, quantity: str) -> dict[str, float
     return out or None
 
 
+def _cloud_levels(levels, cloud):
+    """The Level codes of the cloud's samples: a large study keeps the values of its first
+    samples only, and every sample's Level."""
+    if levels is None or cloud is None:
+        return levels
+    return np.asarray(levels)[: len(cloud)]
+
+
 def _check_figures(check: CheckResult) -> dict:
     """The figures of one check: Bode plot, HQ chart (with the Monte Carlo cloud when the check
     has samples), and for a Monte Carlo the histograms (threshold criteria) and the sensitivity."""
@@ -126,7 +134,7 @@ def _check_figures(check: CheckResult) -> dict:
             title=check.criterion_id,
             caveat=check.caveat,
             cloud=cloud,
-            cloud_levels=samples.get("levels"),
+            cloud_levels=_cloud_levels(samples.get("levels"), cloud),
         )
     else:
         for quantity, values in samples.items():

@@ -1,11 +1,13 @@
 """The Monte Carlo run: draw the design, evaluate it in batches, save and resume the batches.
 
 A run is a pure function of (model, parameters, distributions, seed, sample count, metric
-settings): the design is drawn in full from the seed first, batches are slices of it, and each
-batch's metrics are saved in a store (:mod:`hqcert.uncertainty.store`: a manifest of what
-produced them and the SHA-256 of every batch). A run that finds a matching manifest reuses the
-batches whose hashes match and recomputes the others; a manifest of another study is an error
-rather than a silent mix of two studies.
+settings). A batch is a sample range ``[start, stop)``: its rows of the design are drawn where
+the batch runs (:meth:`Design.rows`, bit for bit those rows of the whole design), a bounded
+number of batches is in flight at a time, and each finished batch goes to the caller's
+``consume`` function and, with a store, is saved at once (:mod:`hqcert.uncertainty.store`: a
+manifest of what produced the batches and the SHA-256 of every batch). A run that finds a
+matching manifest reuses the batches whose hashes match and recomputes the others; a manifest
+of another study is an error rather than a silent mix of two studies.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from __future__ import annotations
 import hashlib
 import sys
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -29,29 +31,77 @@ from hqcert.uncertainty.executors import run_batches
 from hqcert.uncertainty.nonlinear import sampled_closed_loop
 from hqcert.uncertainty.parameters import Parameter
 from hqcert.uncertainty.parametric import ParametricModel
-from hqcert.uncertainty.sampling import correlate, seed_streams, to_values, unit_design
+from hqcert.uncertainty.sampling import (
+    STREAMING_SAMPLERS,
+    correlate,
+    seed_streams,
+    to_values,
+    unit_design,
+)
 from hqcert.uncertainty.spec import UncertaintySpec
-from hqcert.uncertainty.store import resume
+from hqcert.uncertainty.store import Resume, resume
+
+#: Rows drawn at a time when a whole design is hashed.
+_HASH_ROWS = 65_536
 
 
 @dataclass(frozen=True)
 class Design:
-    """The drawn samples: one row per sample, one column per parameter id."""
+    """The samples of a study: one row per sample, one column per parameter id.
+
+    A design either holds its values (``held``, shape (n, d)) or is drawn on demand from its
+    recipe (``samples``, ``correlation``, the seed and sampler): :meth:`rows` draws one sample
+    range only, so a batch is drawn where it runs and memory does not grow with the sample
+    count.
+    """
 
     ids: tuple[str, ...]
-    values: np.ndarray
+    held: np.ndarray | None
     distributions: tuple
     seed: int
     sampler: str
+    samples: int = 0
+    correlation: np.ndarray | None = field(default=None, repr=False)
+
+    @property
+    def n_samples(self) -> int:
+        return self.samples if self.held is None else int(self.held.shape[0])
+
+    def rows(self, start: int, stop: int) -> np.ndarray:
+        """Samples ``[start, stop)`` (clipped to the design), shape (stop - start, d)."""
+        stop = min(stop, self.n_samples)
+        if self.held is not None:
+            return self.held[start:stop]
+        points = unit_design(
+            self.sampler,
+            self.samples,
+            len(self.ids),
+            seed_streams(self.seed)["design"],
+            rows=(start, stop),
+        )
+        return to_values(correlate(points, self.correlation), self.distributions)
+
+    @property
+    def values(self) -> np.ndarray:
+        """The whole design, shape (n, d) (drawn in full when not held: memory grows with n)."""
+        return self.rows(0, self.n_samples)
 
     def frame(self) -> pd.DataFrame:
         frame = pd.DataFrame(self.values, columns=list(self.ids))
         frame.index.name = "sample"
         return frame
 
+    def sha256(self) -> str:
+        """SHA-256 of the whole design's float64 bytes (drawn a block of rows at a time)."""
+        digest = hashlib.sha256()
+        for start in range(0, self.n_samples, _HASH_ROWS):
+            digest.update(np.ascontiguousarray(self.rows(start, start + _HASH_ROWS)).tobytes())
+        return digest.hexdigest()
+
 
 def draw(spec: UncertaintySpec, parameters: list[Parameter], origins: list[str]) -> Design:
-    """Draw the full design of ``spec`` for the resolved parameters.
+    """The design of ``spec`` for the resolved parameters: drawn batch by batch where the
+    batches run (Sobol, random), or in full here (a Latin hypercube).
 
     Raises
     ------
@@ -74,13 +124,18 @@ def draw(spec: UncertaintySpec, parameters: list[Parameter], origins: list[str])
     index = [spec.paths.index(o) for o in origins]
     correlation = base[np.ix_(index, index)]
     np.fill_diagonal(correlation, 1.0)
-    points = unit_design(
-        spec.sampler, spec.samples, len(parameters), seed_streams(spec.seed)["design"]
+    design = Design(
+        tuple(p.id for p in parameters),
+        None,
+        tuple(distributions),
+        spec.seed,
+        spec.sampler,
+        samples=spec.samples,
+        correlation=correlation,
     )
-    values = to_values(correlate(points, correlation), distributions)
-    return Design(
-        tuple(p.id for p in parameters), values, tuple(distributions), spec.seed, spec.sampler
-    )
+    if spec.sampler in STREAMING_SAMPLERS:
+        return design
+    return Design(design.ids, design.values, design.distributions, spec.seed, spec.sampler)
 
 
 @dataclass(frozen=True)
@@ -163,7 +218,53 @@ def evaluate_quickness(study: QuicknessStudy, batch: tuple[int, np.ndarray]) -> 
     return pd.DataFrame(columns, index=pd.RangeIndex(start, start + len(values), name="sample"))
 
 
-def run(
+def _evaluate_rows(shared: tuple, batch: tuple[int, int]) -> pd.DataFrame:
+    """``evaluate(study, (start, rows))`` of the batch ``(start, stop)``, its rows drawn here."""
+    evaluate, study, design = shared
+    start, stop = batch
+    return evaluate(study, (start, design.rows(start, stop)))
+
+
+@dataclass
+class Batches:
+    """The finished batches of a study, in sample order: held in memory (``frames``) or read
+    back from the store one at a time; ``partials`` holds what ``consume`` returned per batch.
+    """
+
+    starts: list[int]
+    partials: list
+    frames: dict[int, pd.DataFrame] | None
+    saved: Resume | None
+
+    def batch(self, start: int) -> pd.DataFrame:
+        return self.frames[start] if self.frames is not None else self.saved.load(start)
+
+    def frame(self) -> pd.DataFrame:
+        """Every sample's metrics, one row per sample (memory grows with the sample count)."""
+        result = pd.concat([self.batch(s) for s in self.starts])
+        if self.saved is not None:
+            result.attrs["store"] = self.saved.summary()
+        return result
+
+    def column_names(self) -> list[str]:
+        """The numeric (not boolean) metric columns."""
+        first = self.batch(self.starts[0])
+        return list(first.select_dtypes(include="number", exclude="bool").columns)
+
+    def column(self, name: str) -> np.ndarray:
+        """One column over every sample, in sample order (8 bytes per sample)."""
+        if self.frames is not None:
+            return np.concatenate([self.frames[s][name].to_numpy() for s in self.starts])
+        return np.concatenate([self.saved.load(s, [name])[name].to_numpy() for s in self.starts])
+
+
+def run(evaluate: Callable, study, design: Design, **options) -> pd.DataFrame:
+    """Every sample's metrics of ``design`` in one frame, one row per sample, in sample order
+    (:func:`stream` holding its batches; see there for the options)."""
+    return stream(evaluate, study, design, **options).frame()
+
+
+def stream(
     evaluate: Callable,
     study,
     design: Design,
@@ -174,8 +275,10 @@ def run(
     workers: int | None = None,
     store: Path | None = None,
     progress: Callable[[int, int], object] | None = None,
-) -> pd.DataFrame:
-    """Evaluate every sample of ``design`` in batches; one row per sample, in sample order.
+    consume: Callable[[pd.DataFrame], object] | None = None,
+    hold: bool = True,
+) -> Batches:
+    """Evaluate every sample of ``design`` in batches.
 
     Parameters
     ----------
@@ -191,48 +294,69 @@ def run(
     progress : callable, optional
         ``progress(total_batches, batches_already_done)`` returns a progress bar (``update(1)``
         per batch, ``close()``) or None; no bar when omitted.
+    consume : callable, optional
+        ``consume(batch_frame)``, called once per batch as it finishes (saved batches first);
+        its returns are :attr:`Batches.partials`, in sample order whatever the completion
+        order.
+    hold : bool
+        Keep every batch's frame in memory (default); with ``False`` (a store is then required)
+        the frames are dropped once consumed and saved, and read back from the store.
     """
-    n = design.values.shape[0]
+    if not hold and store is None:
+        raise ValueError("a study that does not hold its batches needs a store")
+    n = design.n_samples
     starts = list(range(0, n, batch_size))
     saved = None
-    done: dict[int, pd.DataFrame] = {}
+    trusted: set[int] = set()
     if store is not None:
         require("pyarrow", "a resumable Monte Carlo store (--resume)")
         saved = resume(store, _study_identity(study, design, batch_size, evaluate), n, batch_size)
-        done = dict(saved.batches)
+        trusted = set(saved.batches)
         for name in saved.recomputed:
             print(
                 f"hqcert: {store / name}: does not match its SHA-256 in the manifest; recomputed",
                 file=sys.stderr,
             )
-    todo = [(s, (s, design.values[s : s + batch_size])) for s in starts if s not in done]
-    bar = None if progress is None else progress(len(starts), len(starts) - len(todo))
+    frames: dict[int, pd.DataFrame] | None = {} if hold else None
+    partials: dict[int, object] = {}
+
+    def finished(start: int, frame: pd.DataFrame) -> None:
+        if frames is not None:
+            frames[start] = frame
+        if consume is not None:
+            partials[start] = consume(frame)
+
+    for start in sorted(trusted):
+        finished(start, saved.load(start))
+    todo = ((s, (s, min(s + batch_size, n))) for s in starts if s not in trusted)
+    bar = None if progress is None else progress(len(starts), len(trusted))
     try:
         for start, frame in run_batches(
-            evaluate, study, todo, executor=executor, scheduler=scheduler, workers=workers
+            _evaluate_rows,
+            (evaluate, study, design),
+            todo,
+            executor=executor,
+            scheduler=scheduler,
+            workers=workers,
         ):
-            done[start] = frame
             if saved is not None:
                 saved.save(start, frame)
+            finished(start, frame)
             if bar is not None:
                 bar.update(1)
     finally:
         if bar is not None:
             bar.close()
-    result = pd.concat([done[s] for s in starts])
-    if saved is not None:
-        result.attrs["store"] = saved.summary()
-    return result
+    return Batches(starts, [partials.get(s) for s in starts], frames, saved)
 
 
 def _study_identity(study, design: Design, batch_size: int, evaluate: Callable) -> dict:
-    values = hashlib.sha256(np.ascontiguousarray(design.values).tobytes()).hexdigest()
     return {
         "evaluate": f"{evaluate.__module__}.{evaluate.__qualname__}",
         "study_sha256": study.digest(),
-        "design_sha256": values,
+        "design_sha256": design.sha256(),
         "seed": design.seed,
         "sampler": design.sampler,
-        "samples": int(design.values.shape[0]),
+        "samples": design.n_samples,
         "batch_size": batch_size,
     }

@@ -170,11 +170,16 @@ class SensitivitySettings(FileSchema):
     sobol_base_samples: Annotated[int, Field(ge=16, le=65536)] = 256
 
 
+#: Largest default batch [samples]: a batch's metric arrays stay a few tens of megabytes.
+DEFAULT_BATCH_MAX = 10_000
+
+
 class UncertaintySpec(FileSchema):
     """How many samples, how drawn, of which parameters; how the probabilities are judged.
 
     ``batch_size``: samples per batch (the numbers do not depend on it); by default a tenth of a
-    study of at least 100 samples (:meth:`batch_samples`), so progress shows in ten steps.
+    study of at least 100 samples, at most :data:`DEFAULT_BATCH_MAX` (:meth:`batch_samples`), so
+    progress shows in ten steps or more and a worker's memory does not grow with the study.
     ``nonlinear_samples``: how many of the samples also fly the nonlinear (quickness) studies
     (the first ones of the design; 0 for none). ``confidence``: the probability a verdict must
     reach (P(Level ≤ required) ≥ confidence). ``convergence_half_width``: the largest 95 %
@@ -211,11 +216,12 @@ class UncertaintySpec(FileSchema):
 
     def batch_samples(self, n: int | None = None) -> int:
         """Samples per batch for a study of ``n`` samples (default ``samples``): ``batch_size``
-        when given, otherwise ``ceil(n / 10)`` for ``n ≥ 100`` and one batch below."""
+        when given, otherwise ``min(ceil(n / 10), DEFAULT_BATCH_MAX)`` for ``n ≥ 100`` and one
+        batch below."""
         n = self.samples if n is None else n
         if self.batch_size is not None:
             return self.batch_size
-        return max(1, math.ceil(n / 10)) if n >= 100 else max(1, n)
+        return min(math.ceil(n / 10), DEFAULT_BATCH_MAX) if n >= 100 else max(1, n)
 
     @property
     def paths(self) -> tuple[str, ...]:

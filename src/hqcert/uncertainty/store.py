@@ -61,12 +61,13 @@ def open_store(root: str | Path) -> Path:
 
 @dataclass
 class Resume:
-    """The batches of one study found in a store, and what was not trusted."""
+    """The batches of one study found in a store (first sample → file), and what was not
+    trusted."""
 
     folder: Path
     study: dict
     hashes: dict[str, str] = field(default_factory=dict)
-    batches: dict[int, pd.DataFrame] = field(default_factory=dict)
+    batches: dict[int, Path] = field(default_factory=dict)
     recomputed: list[str] = field(default_factory=list)
     ignored: list[str] = field(default_factory=list)
 
@@ -79,6 +80,10 @@ class Resume:
         write_bytes_atomic(self.folder / name, data, immediately=True)
         self.hashes[name] = hashlib.sha256(data).hexdigest()
         self._write_manifest()
+
+    def load(self, start: int, columns: list[str] | None = None) -> pd.DataFrame:
+        """The saved batch whose first sample is ``start`` (only ``columns`` when given)."""
+        return pd.read_parquet(self.folder / _batch_name(start), columns=columns)
 
     def summary(self) -> dict:
         """Counts and names for the results: reused, recomputed and ignored batches."""
@@ -147,31 +152,28 @@ def resume(folder: str | Path, study: dict, samples: int, batch_size: int) -> Re
         start = expected.get(name)
         if start is None:
             continue
-        frame = _trusted(folder / name, digest, start, min(batch_size, samples - start))
-        if frame is None:
+        if not _trusted(folder / name, digest, start, min(batch_size, samples - start)):
             state.recomputed.append(name)
             continue
-        state.batches[start] = frame
+        state.batches[start] = folder / name
         state.hashes[name] = digest
     state._write_manifest()
     return state
 
 
-def _trusted(file: Path, digest: str, start: int, size: int) -> pd.DataFrame | None:
-    """The batch in ``file`` when its bytes match ``digest`` and it holds its ``size`` samples."""
+def _trusted(file: Path, digest: str, start: int, size: int) -> bool:
+    """Whether the bytes of ``file`` match ``digest`` and it holds its ``size`` samples."""
     try:
         data = file.read_bytes()
     except OSError:
-        return None
+        return False
     if hashlib.sha256(data).hexdigest() != digest:
-        return None
+        return False
     try:
         frame = pd.read_parquet(io.BytesIO(data))
     except Exception:  # any batch that cannot be read is recomputed
-        return None
-    if list(frame.index) != list(range(start, start + size)):
-        return None
-    return frame
+        return False
+    return list(frame.index) == list(range(start, start + size))
 
 
 def _batch_name(start: int) -> str:
