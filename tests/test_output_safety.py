@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -229,14 +230,10 @@ def test_every_plan_file_reference_is_confined_before_it_is_read(tmp_path, capsy
 
 
 def test_mathtext_in_a_name_from_data_is_drawn_as_text():
-    from matplotlib.figure import Figure
+    from hqcert.report.figures import histogram_svg, sensitivity_svg
 
-    from hqcert.report.figures import _svg
-
-    fig = Figure()
-    ax = fig.subplots()
-    ax.set_title("check $\\foo{$ at hover")  # mathtext would refuse this (unknown symbol)
-    ax.plot([0, 1], [0, 1], label="$\\bar{$")
-    ax.legend()
-    svg = _svg(fig)
-    assert "check $\\foo{$ at hover" in svg and "$\\bar{$" in svg
+    name = "check $\\foo{$ at hover"  # mathtext would refuse this (unknown symbol)
+    svg = histogram_svg("zeta", np.linspace(0.2, 0.4, 50), "-", {"$\\bar{$": 0.3}, name)
+    assert name in svg and "$\\bar{$ 0.3" in svg
+    svg = sensitivity_svg([("$\\bar{$", 0.5)], name)  # a tick label from data
+    assert name in svg and ">$\\bar{$</text>" in svg

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import io
+import re
 from collections.abc import Sequence
 
 import matplotlib
-import matplotlib.text
+import matplotlib.ticker
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
@@ -14,6 +15,7 @@ from matplotlib.path import Path
 
 from hqcert.levels import LEVEL_UNDEFINED, LEVEL_WORSE
 from hqcert.metrics.bandwidth import BandwidthResult
+from hqcert.report.decimate import decimate
 
 _RC = {
     "svg.hashsalt": "hqcert",
@@ -21,18 +23,87 @@ _RC = {
     "font.size": 9,
     "axes.grid": True,
     "grid.alpha": 0.3,
+    "text.parse_math": False,  # no mathtext: '$\\foo{$' in a name is text, not an error
 }
+#: No date, creator, format or type: the SVG carries no ``<metadata>`` block.
+_NO_METADATA = {"Date": None, "Creator": None, "Format": None, "Type": None}
+
+
+class _PlainLogFormatter(matplotlib.ticker.LogFormatter):
+    """Log-axis tick labels as plain numbers (``0.1``, ``1``, ``20``), not mathtext."""
+
+    def _num_to_string(self, x, vmin, vmax):
+        return f"{x:g}"
+
+
+def _plain_log_labels(fig: Figure) -> None:
+    """Label the ticks of every log axis of ``fig`` with :class:`_PlainLogFormatter` (major:
+    the decades; minor: the in-between values matplotlib would label on a short span)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            if axis.get_scale() == "log":
+                axis.set_major_formatter(_PlainLogFormatter())
+                axis.set_minor_formatter(_PlainLogFormatter(labelOnlyBase=False))
+
+
+#: A ``<g>`` start tag (with its attributes) or end tag in matplotlib's SVG.
+_GROUP_TAG = re.compile(r"<g(\s[^>]*)?>|</g>")
+#: The attributes of a group that only carries matplotlib's own artist id (``line2d_12``).
+_AUTO_ID = re.compile(r'\s*id="[A-Za-z][A-Za-z0-9.]*_\d+"\s*')
+
+
+def unwrap_plain_groups(svg: str) -> str:
+    """``svg`` without the ``<g>`` elements that carry nothing but matplotlib's artist ids.
+
+    matplotlib wraps every artist, tick and tick line in a group of its own (``<g
+    id="xtick_3">``); a group without attributes other than such an id draws nothing and
+    passes nothing to its children, so its children are kept in its place. Groups with any
+    other attribute (``clip-path``, ``transform``, a ``gid`` set by the figure such as
+    ``mc-cloud-1``) are kept. Fewer nodes: the PDF renderer styles and draws each one.
+
+    Parameters
+    ----------
+    svg : str
+        SVG text as matplotlib writes it.
+
+    Returns
+    -------
+    str
+        The same drawing with fewer elements.
+    """
+    out: list[str] = []
+    kept: list[bool] = []
+    start = 0
+    for match in _GROUP_TAG.finditer(svg):
+        out.append(svg[start : match.start()])
+        start = match.end()
+        tag, attributes = match.group(0), match.group(1) or ""
+        if tag == "</g>":
+            keep = kept.pop()
+        elif attributes.endswith("/"):  # an empty group: nothing to unwrap
+            keep = True
+        else:
+            keep = bool(attributes.strip()) and _AUTO_ID.fullmatch(attributes) is None
+            kept.append(keep)
+        if keep:
+            out.append(tag)
+        else:  # the tag's line goes with it
+            out[-1] = out[-1].rstrip(" ")
+            start += svg.startswith("\n", start)
+    out.append(svg[start:])
+    return "".join(out)
 
 
 def _svg(fig: Figure) -> str:
-    """The figure as inline SVG; its texts are shown literally (names from data may hold ``$``)."""
-    for text in fig.findobj(matplotlib.text.Text):
-        text.set_parse_math(False)  # no mathtext: '$\\foo{$' in a name is text, not an error
+    """The figure as inline SVG: texts shown literally (names from data may hold ``$``; the rc
+    settings create every text with mathtext off), log ticks as plain numbers, no metadata,
+    no empty groups (:func:`unwrap_plain_groups`)."""
+    _plain_log_labels(fig)
     buffer = io.StringIO()
     with matplotlib.rc_context(_RC):
-        fig.savefig(buffer, format="svg", metadata={"Date": None}, bbox_inches="tight")
+        fig.savefig(buffer, format="svg", metadata=_NO_METADATA, bbox_inches="tight")
     text = buffer.getvalue()
-    return text[text.index("<svg") :]  # drop the XML prolog and DOCTYPE for inline use
+    return unwrap_plain_groups(text[text.index("<svg") :])  # no XML prolog, DOCTYPE inline
 
 
 def bode_svg(result: BandwidthResult, title: str, identified=None) -> str:
@@ -51,8 +122,12 @@ def bode_svg(result: BandwidthResult, title: str, identified=None) -> str:
                 3, 1, sharex=True, gridspec_kw={"height_ratios": [3, 3, 1.4]}
             )
         w = result.omega_rad_s
-        ax_gain.semilogx(w, result.gain_db, color="C0", label="analytic (linear model)")
-        ax_phase.semilogx(w, result.phase_deg, color="C0")
+        ax_gain.semilogx(
+            *decimate(ax_gain, w, result.gain_db, log_x=True),
+            color="C0",
+            label="analytic (linear model)",
+        )
+        ax_phase.semilogx(*decimate(ax_phase, w, result.phase_deg, log_x=True), color="C0")
         if identified is not None:
             wi = np.asarray(identified.omega_rad_s)
             phase = np.asarray(identified.phase_deg)
@@ -206,9 +281,15 @@ def fidelity_svg(result: dict) -> str:
                 color="C0",
                 label="reference (identified)",
             )
-            ax_gain.semilogx(w, curves["model_gain_db"], color="C3", label="model")
+            ax_gain.semilogx(
+                *decimate(ax_gain, w, curves["model_gain_db"], log_x=True),
+                color="C3",
+                label="model",
+            )
             ax_phase.semilogx(w, curves["reference_phase_deg"], ".", ms=2.5, color="C0")
-            ax_phase.semilogx(w, curves["model_phase_deg"], color="C3")
+            ax_phase.semilogx(
+                *decimate(ax_phase, w, curves["model_phase_deg"], log_x=True), color="C3"
+            )
             ax_gain.set_ylabel("gain [dB]")
             ax_phase.set_ylabel("phase [deg]")
             ax_phase.set_xlabel("frequency [rad/s]")
@@ -218,8 +299,9 @@ def fidelity_svg(result: dict) -> str:
             axes = np.atleast_1d(fig.subplots(len(checks), 1, sharex=True))
             for ax, check in zip(axes, checks, strict=True):
                 curves = check["curves"]
-                t = np.asarray(curves["time_s"])
-                ref, width = np.asarray(curves["reference"]), np.asarray(curves["band"])
+                t, ref, width, model = decimate(
+                    ax, curves["time_s"], curves["reference"], curves["band"], curves["model"]
+                )
                 ax.fill_between(
                     t,
                     ref - width,
@@ -229,7 +311,7 @@ def fidelity_svg(result: dict) -> str:
                     label="reference ± tolerance",
                 )
                 ax.plot(t, ref, color="C0", lw=1.0, label="reference")
-                ax.plot(t, curves["model"], color="C3", lw=1.2, label="model")
+                ax.plot(t, model, color="C3", lw=1.2, label="model")
                 ax.set_ylabel(f"{check['signal']} [{check['unit']}]")
             axes[0].legend(fontsize=7, loc="best")
             axes[-1].set_xlabel("time [s]")
@@ -581,19 +663,22 @@ def muad_envelope_svg(envelope: dict, title: str) -> str:
     with matplotlib.rc_context(_RC):
         fig = Figure(figsize=(6.4, 4.2))
         ax_gain, ax_phase = fig.subplots(2, 1, sharex=True)
-        w = np.asarray(envelope["omega_rad_s"], dtype=float)
         panels = (
             (ax_gain, "gain_db", "gain_upper_db", "gain_lower_db", "gain mismatch [dB]"),
             (ax_phase, "phase_deg", "phase_upper_deg", "phase_lower_deg", "phase mismatch [deg]"),
         )
         for ax, key, upper, lower, label in panels:
-            low = np.asarray(envelope[f"{key}_min"], dtype=float)
-            high = np.asarray(envelope[f"{key}_max"], dtype=float)
+            w, low, high, up, down = decimate(
+                ax,
+                envelope["omega_rad_s"],
+                *(envelope[k] for k in (f"{key}_min", f"{key}_max", upper, lower)),
+                log_x=True,
+            )
             ax.fill_between(w, low, high, color="C0", alpha=0.35, lw=0, label="samples (min–max)")
-            ax.plot(w, np.asarray(envelope[upper], dtype=float), color="0.2", ls="--", lw=1.0)
+            ax.plot(w, up, color="0.2", ls="--", lw=1.0)
             ax.plot(
                 w,
-                np.asarray(envelope[lower], dtype=float),
+                down,
                 color="0.2",
                 ls="--",
                 lw=1.0,

@@ -11,6 +11,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from hqcert.flightdata.identify import OutputIdentification
+from hqcert.report.decimate import decimate
 from hqcert.report.figures import _RC, _svg, mark_bandwidth
 
 
@@ -35,12 +36,20 @@ def identified_svg(result: OutputIdentification, title: str) -> str:
             (ax_gain, ident.gain_db, 20 * np.log10(1 + error)),
             (ax_phase, ident.phase_deg, np.degrees(error)),
         ):
-            ax.semilogx(w, values, color="0.75", lw=0.8, label="outside the coherent band")
-            ax.semilogx(w, np.where(inside, values, np.nan), color="C0", label="identified")
+            ax.semilogx(
+                *decimate(ax, w, values, log_x=True),
+                color="0.75",
+                lw=0.8,
+                label="outside the coherent band",
+            )
+            w_in, values_in, low, high = decimate(
+                ax, w, np.where(inside, values, np.nan), values - band, values + band, log_x=True
+            )
+            ax.semilogx(w_in, values_in, color="C0", label="identified")
             ax.fill_between(
-                w,
-                values - band,
-                values + band,
+                w_in,
+                low,
+                high,
                 color="C0",
                 alpha=0.25,
                 lw=0,
@@ -50,7 +59,7 @@ def identified_svg(result: OutputIdentification, title: str) -> str:
                 low, high = np.min(values[inside]), np.max(values[inside])
                 margin = 0.1 * (high - low) + (3.0 if ax is ax_gain else 20.0)
                 ax.set_ylim(low - margin, high + margin)
-        ax_coh.semilogx(w, ident.coherence, color="C0")
+        ax_coh.semilogx(*decimate(ax_coh, w, ident.coherence, log_x=True), color="C0")
         ax_coh.axhline(ident.settings["coherence_min"], color="0.3", ls="--", lw=0.8)
         ax_coh.set_ylim(0.0, 1.05)
         if ident.coherent_band_rad_s is not None:

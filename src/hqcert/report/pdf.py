@@ -5,6 +5,11 @@ A4 pages and keep figures whole). ``results.json`` is embedded as an associated 
 (PDF/A-3 ``AFRelationship /Data``, MIME type ``application/json``), so the PDF carries the
 numbers it shows.
 
+Figures: the inline ``<svg>`` figures are handed to WeasyPrint as ``<img>`` elements with the
+same SVG as a ``data:`` URL (:func:`figures_as_images`). The drawing is the same; WeasyPrint then
+styles only the HTML elements, not every element of every figure (several seconds on a report
+with fifty figures).
+
 Reproducibility: with ``SOURCE_DATE_EPOCH`` set, the same HTML and JSON give the same PDF bytes.
 WeasyPrint's PDF identifier is the MD5 hash of the document's objects (no random part), the
 creation and modification dates come from the HTML ``<meta name="dcterms.created">`` /
@@ -14,6 +19,8 @@ attachment's dates are set here from ``SOURCE_DATE_EPOCH`` (the current time wit
 
 from __future__ import annotations
 
+import base64
+import re
 from datetime import UTC, datetime
 
 from hqcert import validation
@@ -49,6 +56,32 @@ def _offline_fetcher(weasyprint):
         return fetcher(allowed_protocols={"data"}, fail_on_errors=False)
     except TypeError:
         return None
+
+
+#: An inline SVG figure of the report (matplotlib's SVG holds no nested ``<svg>``).
+_INLINE_SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+
+
+def figures_as_images(html: str) -> str:
+    """``html`` with each inline ``<svg>`` element replaced by an ``<img>`` showing that SVG.
+
+    Parameters
+    ----------
+    html : str
+        HTML with inline SVG figures (each a complete SVG document with its ``xmlns``).
+
+    Returns
+    -------
+    str
+        The same HTML where each ``<svg>…</svg>`` is ``<img src="data:image/svg+xml;base64,…">``
+        (its size is the SVG's ``width`` and ``height``, as inline).
+    """
+
+    def image(match: re.Match) -> str:
+        data = base64.b64encode(match.group(0).encode("utf-8")).decode("ascii")
+        return f'<img alt="" src="data:image/svg+xml;base64,{data}">'
+
+    return _INLINE_SVG.sub(image, html)
 
 
 def _unique_associated_files(document, pdf) -> None:
@@ -87,7 +120,7 @@ def render_pdf(html: str, results_json: bytes, base_url: str | None = None) -> b
     weasyprint = _weasyprint()
     moment = source_date().replace(microsecond=0)
     fetcher = _offline_fetcher(weasyprint)
-    html_kwargs = {"string": html, "base_url": base_url}
+    html_kwargs = {"string": figures_as_images(html), "base_url": base_url}
     if fetcher is not None:
         html_kwargs["url_fetcher"] = fetcher
     attachment = weasyprint.Attachment(
