@@ -11,6 +11,10 @@ from hqcert.dynamics.linearize import linearize_closed_loop
 from hqcert.dynamics.trim import TrimCondition, trim
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
+from hqcert.metrics._batch_heave import batch_heave_fit, expm_heave_step, heave_grid
+from hqcert.metrics._batch_modes import closed_loop
+from hqcert.metrics._channel_plan import channel_plan
+from hqcert.metrics._channels import Structure
 from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics
@@ -335,6 +339,43 @@ def test_hidden_mode_seen_by_the_heave_channel():
             assert _close(result.values[f"heave.{key}"][i], getattr(single, key), 0.0), (i, key)
         eigenvalues = np.array([complex(m.real, m.imag) for m in modes(batch.model(i))])
         assert abs(result.values["max_real_part_1_s"][i] - eigenvalues.real.max()) < 1e-9
+
+
+def test_unobserved_approximant_modes_keep_the_fast_heave_path(hover):
+    """The reference vehicle's six sensor delays (equal) are read by four commands: two modes
+    per pole of the sensor approximant stay at the pole, where the loop's value is not finite.
+    They carry no residue: every sample takes the pole-residue path, and its heave fit equals
+    that of the exact zero-order-hold recursion of the Padé-closed heave channel."""
+    model = hover[0].nominal
+    n = 48
+    rng = np.random.default_rng(np.random.SeedSequence(12))
+    base = LinearModelBatch.from_model(model, n)
+    computation = [i for i, d in enumerate(model.internal_delays) if d.name.startswith("comp")]
+    tau = base.internal_delay_s.copy()
+    tau[:, computation] = rng.uniform(0.005, 0.02, n)[:, None]  # one computation delay each
+    batch = LinearModelBatch(model, base.A, base.B, base.C, base.D, base.input_delay_s, tau)
+    result = batch_analytic_metrics(batch, {})
+    assert result.diagnostics["heave_fast"].all()
+    structure = Structure.of(batch)
+    plan = channel_plan(model, structure, [])
+    row, col = plan.heave_pair
+    a, b, c, d = closed_loop(
+        batch.A, batch.B, batch.C, batch.D, tau, structure, plan.heave_states, 3, [row], [col]
+    )
+    grid = heave_grid(5.0, 0.02)
+    y = expm_heave_step(
+        a,
+        b[:, :, 0],
+        c[:, 0, :],
+        d[:, 0, 0],
+        batch.input_delay_s[:, col],
+        3,
+        0.02,
+        grid["stop"] - grid["n_pad"],
+    )
+    reference, _ = batch_heave_fit(y, grid, 5.0)
+    for key in HEAVE_KEYS:
+        np.testing.assert_allclose(result.values[f"heave.{key}"], reference[key], rtol=1e-7)
 
 
 def test_heave_path_outside_the_loop_uses_the_matrix_exponential():

@@ -25,6 +25,8 @@ result can be the lower one while ``heave_fit`` stops in the other).
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import scipy.linalg
 
@@ -188,6 +190,11 @@ def _fast_heave_part(lm, algebra, idx, tau_s, input_delay_s, order, dt_s, n_step
     delta, ddelta, _ = pade_delays(roots, tau_internal, order, derivative=True, channels=channels)
     with np.errstate(all="ignore"):
         res_roots = algebra.root_residues(P, dP, delta, ddelta, 0)
+    # a loop eigenvalue on a pole of a delay's approximant is a mode of approximant states that
+    # nothing observes (six sensor delays read by four commands leave two such modes per pole):
+    # it carries no residue. Its value there is not finite; the Markov check below confirms
+    on_pole = _on_approximant_pole(roots, tau_internal[:, channels], order) & moved
+    res_roots = np.where(on_pole & ~np.isfinite(res_roots), 0.0, res_roots)
     pole_list = [roots]
     res_list = [np.where(moved, res_roots, 0.0)]
 
@@ -251,6 +258,25 @@ def _fast_heave_part(lm, algebra, idx, tau_s, input_delay_s, order, dt_s, n_step
         ok &= np.abs(s2 - m2) <= MARKOV_RTOL * (np.abs(residues * poles).sum(axis=1) + np.abs(m2))
         ok &= np.all(np.isfinite(residues), axis=1)
     return step_from_poles(poles, residues, feedthrough, dt_s, n_steps), ok
+
+
+@functools.lru_cache(maxsize=16)
+def _approximant_poles(order: int) -> np.ndarray:
+    """Poles of the Padé approximant of ``e^(-p)`` in ``p`` (read-only)."""
+    poles = np.roots(pade_polynomials(order)[1])
+    poles.setflags(write=False)
+    return poles
+
+
+def _on_approximant_pole(points, tau_s, order, rtol: float = 1e-9) -> np.ndarray:
+    """Whether each point (n_s, q) lies on a pole ``p / τ`` of an approximant of the delays
+    ``tau_s`` (n_s, k), to ``rtol`` of the pole's modulus (bool, shape of ``points``)."""
+    if tau_s.shape[1] == 0:
+        return np.zeros(points.shape, dtype=bool)
+    unit = _approximant_poles(order)
+    poles = (unit[None, None, :] / tau_s[:, :, None]).reshape(tau_s.shape[0], -1)
+    distance = np.abs(points[:, :, None] - poles[:, None, :])
+    return np.any(distance <= rtol * np.abs(poles)[:, None, :], axis=2)
 
 
 def expm_heave_step(a, b, c, d, input_delay_s, order, dt_s, n_steps) -> np.ndarray:

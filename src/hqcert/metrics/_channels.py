@@ -458,15 +458,29 @@ def _resolvent_entries(block: _Block, s: np.ndarray, derivative: bool, which=Non
 
 
 # ----------------------------------------------------------------------------- delays
-def exact_delays(omega_rad_s: np.ndarray, tau_s: np.ndarray) -> np.ndarray:
-    """``e^(-j ω τ_k)`` per channel: ``omega`` (n_s, q) or (q,), ``tau`` (n_s, k) → (k, n_s, q)."""
+def exact_delays(omega_rad_s: np.ndarray, tau_s: np.ndarray) -> list[np.ndarray]:
+    """``e^(-j ω τ_k)`` per channel: ``omega`` (n_s, q) or (q,), ``tau`` (n_s, k).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        ``k`` arrays of shape (n_s, q); channels whose delays are equal in every sample (the
+        sensors, the computation channels) share one array, computed once.
+    """
     omega = np.asarray(omega_rad_s, dtype=float)
     if omega.ndim == 1:
         omega = np.broadcast_to(omega, (tau_s.shape[0], omega.size))
-    angle = tau_s.T[:, :, None] * omega[None]
-    out = np.empty(angle.shape, dtype=complex)
-    out.real = np.cos(angle)
-    out.imag = -np.sin(angle)
+    out: list[np.ndarray] = []
+    for j in range(tau_s.shape[1]):
+        same = next((i for i in range(j) if np.array_equal(tau_s[:, i], tau_s[:, j])), None)
+        if same is not None:
+            out.append(out[same])
+            continue
+        angle = tau_s[:, j, None] * omega
+        value = np.empty(angle.shape, dtype=complex)
+        value.real = np.cos(angle)
+        value.imag = -np.sin(angle)
+        out.append(value)
     return out
 
 
@@ -717,7 +731,7 @@ class LoopAlgebra:
         ----------
         P : numpy.ndarray, shape (n_s, n_entries, q)
             Channel-model entries at the points.
-        delta : numpy.ndarray, shape (k, n_s, q)
+        delta : numpy.ndarray, shape (k, n_s, q), or a sequence of k arrays (n_s, q)
             Delay factors at the points.
         pivot : bool
             Always pivot the loop solve; otherwise only where needed
