@@ -142,7 +142,7 @@ def main() -> None:
         distributions=tuple(design.distributions[j] for j in columns),
     )
     point = trim(aircraft, TrimCondition())
-    q_study = montecarlo.QuicknessStudy(aircraft, point, "pitch", CHANGES_DEG, sub.ids)
+    q_study = montecarlo.QuicknessStudy(aircraft, point, (("pitch", CHANGES_DEG),), sub.ids)
     start = time.perf_counter()
     montecarlo.run(montecarlo.evaluate_quickness, q_study, sub, batch_size=64)
     quick_s = time.perf_counter() - start

@@ -380,3 +380,49 @@ def test_solve_ivp_failure_is_an_analysis_error():
     t = np.linspace(0.0, 2.0, 201)
     with pytest.raises(AnalysisError, match=r"solve_ivp \(RK45\) failed for sample 0"):
         simulate_solve_ivp(Blowup(), np.ones((1, 1)), np.zeros((1, 0)), t, no_inputs(t))
+
+
+def test_records_of_different_lengths_in_one_batch_equal_each_flown_alone():
+    """A sample integrated for fewer steps than the grid holds: its states up to its last step
+    are those of the short grid alone (bit for bit), then held."""
+    t = np.linspace(0.0, 2.0, 401)
+    omega = np.array([1.0, 2.0, 3.0])
+    x0 = np.column_stack([np.ones(3), np.zeros(3)])
+    steps = np.array([400, 150, 0])
+    batch = simulate_rk4(Oscillators(omega), x0, np.zeros((3, 0)), t, no_inputs(t), n_steps=steps)
+    for i, n in enumerate(steps):
+        short = t[: max(n, 1) + 1]
+        alone = simulate_rk4(
+            Oscillators(omega[i : i + 1]), x0[i : i + 1], np.zeros((1, 0)), short, no_inputs(short)
+        )
+        np.testing.assert_array_equal(batch.x[i, : n + 1], alone.x[0, : n + 1])
+        np.testing.assert_array_equal(batch.x[i, n:], np.broadcast_to(batch.x[i, n], (401 - n, 2)))
+    assert abs(batch.x[0, -1, 0] - np.cos(2.0)) < 1e-6  # the full record is really integrated
+
+
+def test_held_samples_do_not_count_as_diverged():
+    """A sample past its last step is not integrated, so it cannot diverge there."""
+    t = np.linspace(0.0, 1.0, 101)
+    x0 = np.array([[1.0], [1.0]])
+    growth = DelayedDecay(-5000.0, [0.0])  # x' = 5000 x overflows within the grid
+    with pytest.raises(AnalysisError, match="sample"):
+        simulate_rk4(growth, x0, np.ones((2, 1)), t, no_inputs(t))
+    held = simulate_rk4(growth, x0, np.ones((2, 1)), t, no_inputs(t), n_steps=np.array([3, 5]))
+    assert np.all(np.isfinite(held.x))
+    np.testing.assert_array_equal(held.x[0, 3:, 0], held.x[0, 3, 0])
+
+
+@pytest.mark.parametrize(
+    "steps", [np.array([1, 2]), np.array([1.0, 2.0, 3.0]), np.array([-1, 2, 3])]
+)
+def test_bad_step_counts_are_refused(steps):
+    t = np.linspace(0.0, 1.0, 11)
+    with pytest.raises(InputError, match="n_steps"):
+        simulate_rk4(
+            Oscillators(np.ones(3)),
+            np.ones((3, 2)),
+            np.zeros((3, 0)),
+            t,
+            no_inputs(t),
+            n_steps=steps,
+        )

@@ -58,3 +58,34 @@ def test_control_power_saturates_with_stick(reference_aircraft, hover):
     half = manoeuvres.control_power(reference_aircraft, point, ("roll",), stick_pct=50.0)
     ratio = full["roll"].rate_deg_s / half["roll"].rate_deg_s
     assert 1.0 < ratio < 2.0  # rotor limits cap the rate below proportionality
+
+
+def test_manoeuvres_flown_in_one_batch_give_what_each_gives_flown_alone(reference_aircraft, hover):
+    """Records of different lengths, with and without wind, padded into one batch and cut: every
+    result equals the manoeuvre flown alone, bit for bit; a grid that is not a prefix of the
+    others flies apart."""
+    from hqcert.dynamics.wind import SampledWind
+
+    point, _ = hover
+    t = np.arange(0.0, 1.3, manoeuvres.STEP_S)
+    fine = np.arange(0.0, 0.2, manoeuvres.STEP_S / 2)
+    gust = SampledWind.from_components(t, v=np.where(t > 0.3, 2.0, 0.0), r=0.1 * np.sin(t))
+
+    def states(sim):
+        return sim.history.x
+
+    flights = [
+        manoeuvres.quickness_manoeuvre(reference_aircraft, "roll", (5.0, 10.0), duration_s=1.2),
+        manoeuvres.heave_manoeuvre(amplitude_pct=5.0, duration_s=1.1),
+        manoeuvres.control_power_manoeuvre(("yaw",), duration_s=1.1),
+        manoeuvres.Manoeuvre("side gust", t, np.zeros((1, t.size, 5)), states, gust),
+        manoeuvres.Manoeuvre("finer grid", fine, np.zeros((1, fine.size, 5)), states),
+    ]
+    together = manoeuvres.fly(reference_aircraft, point, flights)
+    for flight, result in zip(flights, together, strict=True):
+        (alone,) = manoeuvres.fly(reference_aircraft, point, [flight])
+        if isinstance(alone, np.ndarray):
+            np.testing.assert_array_equal(result, alone)
+        else:
+            assert repr(result) == repr(alone), flight.label
+    assert together[3][0, -1, 1] > 0.005  # the gust is really flown (sideways drift)

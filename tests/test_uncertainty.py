@@ -269,17 +269,24 @@ def test_rank_correlations_find_the_driver():
 # ----------------------------------------------------------------------------- nonlinear batch
 @pytest.mark.slow
 def test_sampled_quickness_equals_the_study_of_each_perturbed_aircraft(aircraft):
-    """Per-sample inertia and motor lag in one batch = separate runs of perturbed aircraft."""
+    """Per-sample inertia and motor lag in one batch = separate runs of perturbed aircraft; the
+    pitch and roll studies flown in one batch give each axis what it gives flown alone."""
     from hqcert.dynamics.trim import TrimCondition, trim
     from hqcert.metrics.manoeuvres import quickness_study, sampled_quickness
     from hqcert.uncertainty.nonlinear import sampled_closed_loop
 
     ids = ("mass.inertia.iyy_kg_m2", "lift_rotor_types.lift_propeller.motor.time_constant_s")
     values = np.array([[1.043, 0.04], [1.4, 0.07]])
-    changes = (5.0, 15.0)
+    changes, roll_changes = (5.0, 15.0), (12.0,)
     point = trim(aircraft, TrimCondition())
-    system = sampled_closed_loop(aircraft, point, ids, values, repeat=len(changes))
-    change, quick = sampled_quickness(aircraft, point, "pitch", changes, system)
+    both = sampled_closed_loop(aircraft, point, ids, values, repeat=3)
+    (change, quick), roll = sampled_quickness(
+        aircraft, point, [("pitch", changes), ("roll", roll_changes)], both
+    )
+    alone = sampled_closed_loop(aircraft, point, ids, values, repeat=1)
+    (roll_alone,) = sampled_quickness(aircraft, point, [("roll", roll_changes)], alone)
+    np.testing.assert_array_equal(roll[1], roll_alone[1])
+    np.testing.assert_array_equal(roll[0], roll_alone[0])
     for i, row in enumerate(values):
         changed = perturbed(aircraft, dict(zip(ids, row, strict=True)))
         study = quickness_study(changed, trim(changed, TrimCondition()), "pitch", changes)

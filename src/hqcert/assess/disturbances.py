@@ -19,11 +19,11 @@ import functools
 import numpy as np
 
 from hqcert.dynamics.failures import failure_transient
-from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.turbulence import level_filter, load_disturbance_levels, turbulence_record
 from hqcert.dynamics.wind import SampledWind
 from hqcert.errors import AnalysisError
 from hqcert.metrics.disturbance import control_margin, excursion_statistics, simulation_records
+from hqcert.metrics.manoeuvres import Manoeuvre, fly
 
 DEPARTURE_DEG = 30.0
 
@@ -44,6 +44,17 @@ def turbulence_response(
         Per level: ``attitude_rms_deg`` and ``saturated_fraction`` of the worst record (inf
         after a departure), and per record the RMS, peaks, departure time and control margin.
     """
+    manoeuvre = turbulence_manoeuvre(
+        aircraft, trim_result, levels, records=records, duration_s=duration_s
+    )
+    return fly(aircraft, trim_result, [manoeuvre])[0]
+
+
+def turbulence_manoeuvre(
+    aircraft, trim_result, levels: tuple[str, ...], *, records: int, duration_s: float
+) -> Manoeuvre:
+    """The hands-off records of :func:`turbulence_response` (zero stick, each level's seeded
+    turbulence), to fly alone or with the other manoeuvres of the trim point."""
     data = _levels()
     spec = data.record
     winds = []
@@ -69,11 +80,21 @@ def turbulence_response(
         np.concatenate([w.velocity_m_s for w in winds]),
         np.concatenate([w.rates_rad_s for w in winds]),
     )
-    n = len(levels) * records
-    sim = simulate(aircraft, trim_result, t, np.zeros((t.size, 5)), n_samples=n, wind=wind)
+
+    def measure(sim) -> dict[str, dict]:
+        return _turbulence_statistics(sim, data, levels, records, duration_s)
+
+    pilot = np.zeros((len(levels) * records, t.size, 5))
+    return Manoeuvre(f"turbulence records ({', '.join(levels)})", t, pilot, measure, wind)
+
+
+def _turbulence_statistics(sim, data, levels, records: int, duration_s: float) -> dict[str, dict]:
+    """Per level the statistics of its flown records (see :func:`turbulence_response`)."""
+    spec = data.record
+    t = sim.history.t_s
     omega, command = simulation_records(sim)
     vehicle = sim.system.vehicle
-    trim_x = trim_result.point.x_vehicle
+    trim_x = sim.trim.point.x_vehicle
     out = {}
     for k, level in enumerate(levels):
         per_record = []

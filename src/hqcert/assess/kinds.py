@@ -3,7 +3,9 @@
 A kind declares
 
 * its **evidence**: what it asks of a flight condition beyond the trim, the linear model and its
-  modes (:meth:`CheckKind.requests`: flown sweeps of an axis, turbulence records of a level), and
+  modes (:meth:`CheckKind.requests`: the manoeuvres to fly, e.g. sweeps of an axis, attitude
+  changes, a collective step, turbulence records of a level; the run flies all of a
+  condition's manoeuvres from its trim in one batch), and
   for the Monte Carlo how it is sampled (:attr:`CheckKind.sampling`: by the batched linear engine,
   by the batched integrator, or not) with the sampled metric columns it reads;
 * its **evaluation** (:meth:`CheckKind.measure`): the criterion's input values, Level, detail and
@@ -199,6 +201,9 @@ class Quickness(CheckKind):
     name = "quickness"
     sampling = "flown"
 
+    def requests(self, check) -> dict[str, Hashable]:
+        return {"quickness": (check.axis, tuple(check.changes_deg))}
+
     def measure(self, check, evidence, judge, criterion: Criterion) -> Measured:
         study = evidence.quickness(check.axis, tuple(check.changes_deg))
         level, values, points = _worst_point(judge, study)
@@ -209,6 +214,9 @@ class ControlPower(CheckKind):
     """Achievable rate with full stick both ways, against the row of the agility class."""
 
     name = "control_power"
+
+    def requests(self, check) -> dict[str, Hashable]:
+        return {"control_power": check.axis}
 
     def measure(self, check, evidence, judge, criterion: Criterion) -> Measured:
         power = evidence.control_power[check.axis]
@@ -284,6 +292,9 @@ class Heave(CheckKind):
     def axis(self, check) -> str:
         return "heave"
 
+    def requests(self, check) -> dict[str, Hashable]:
+        return {"heave": check.step_pct}
+
     def measure(self, check, evidence, judge, criterion: Criterion) -> Measured:
         fit = evidence.heave(check.step_pct)
         values = {"t_hdot_eq_s": fit.t_hdot_eq_s, "tau_hdot_eq_s": fit.tau_hdot_eq_s}
@@ -303,6 +314,9 @@ class Coupling(CheckKind):
 
     def axis(self, check) -> str:
         return check.direction
+
+    def requests(self, check) -> dict[str, Hashable]:
+        return {"coupling": None}
 
     def measure(self, check, evidence, judge, criterion: Criterion) -> Measured:
         coupling = getattr(evidence.coupling, check.direction)

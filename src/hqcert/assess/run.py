@@ -10,12 +10,13 @@ import dataclasses
 import functools
 import hashlib
 from collections import defaultdict
+from collections.abc import Hashable
 from pathlib import Path
 
 import numpy as np
 
 from hqcert.assess.cruise import bare_airframe_modes
-from hqcert.assess.disturbances import transient_values, turbulence_response
+from hqcert.assess.disturbances import transient_values, turbulence_manoeuvre
 from hqcert.assess.kinds import Measured, kind_of
 from hqcert.assess.log import RunLog
 from hqcert.assess.matrix import assess_mhqrm
@@ -89,10 +90,22 @@ def unstable_reason(condition_modes: tuple[Mode, ...]) -> str | None:
 class ConditionEvidence:
     """Trim, linear model, modes and the flown studies of one flight condition (lazy).
 
+    The flight plan: every manoeuvre the condition's checks ask for (their kinds'
+    :meth:`~hqcert.assess.kinds.CheckKind.requests`) is flown from the trim in one batch, the
+    first time a check reads one, and each check reads its own study's result.
+
+    ``checks``: the checks run on this evidence (default: the plan's checks at the condition).
     ``log`` says each stage as it starts (``where``: the condition and, for a failed aircraft,
     its failure case)."""
 
-    def __init__(self, aircraft: Aircraft, condition, plan: Plan, log: RunLog | None = None):
+    def __init__(
+        self,
+        aircraft: Aircraft,
+        condition,
+        plan: Plan,
+        log: RunLog | None = None,
+        checks=None,
+    ):
         self.aircraft = aircraft
         self.plan = plan
         self.name = condition.name
@@ -104,12 +117,13 @@ class ConditionEvidence:
         self.linear = linearize_closed_loop(aircraft, self.trim)
         self.modes = tuple(modes(self.linear, pade_order=plan.settings.pade_order))
         self.unstable = unstable_reason(self.modes)
+        if checks is None:
+            checks = [c for c in plan.checks if c.condition == self.name]
         # the evidence the checks here ask for, by name, in plan order
         self.requests: dict[str, dict] = defaultdict(dict)
-        for check in plan.checks:
-            if check.condition == self.name:
-                for name, request in kind_of(check).requests(check).items():
-                    self.requests[name][request] = None
+        for check in checks:
+            for name, request in kind_of(check).requests(check).items():
+                self.requests[name][request] = None
 
     def analytic_bandwidth(self, axis: str, band_rad_s) -> BandwidthResult:
         output, pilot_input = ATTITUDE_AXES[axis]
@@ -122,51 +136,73 @@ class ConditionEvidence:
             phase_delay_method=settings.phase_delay_method,
         )
 
+    def flight_plan(self) -> dict[tuple[str, Hashable], manoeuvres.Manoeuvre]:
+        """The manoeuvres the checks ask for, keyed ``(request name, request)``."""
+        wanted = self.requests
+        aircraft = self.aircraft
+        plan: dict[tuple[str, Hashable], manoeuvres.Manoeuvre] = {}
+        if wanted["identified_bandwidth"]:
+            axes = tuple(sorted(wanted["identified_bandwidth"]))
+            expected = {a: self.analytic_bandwidth(a, (0.1, 300.0)) for a in axes}
+            plan["identified_bandwidth", None] = manoeuvres.sweep_manoeuvre(
+                aircraft, axes, expected
+            )
+        for axis, changes_deg in wanted["quickness"]:
+            plan["quickness", (axis, changes_deg)] = manoeuvres.quickness_manoeuvre(
+                aircraft, axis, changes_deg
+            )
+        if wanted["control_power"]:
+            axes = tuple(wanted["control_power"])
+            plan["control_power", None] = manoeuvres.control_power_manoeuvre(axes)
+        for step_pct in wanted["heave"]:
+            plan["heave", step_pct] = manoeuvres.heave_manoeuvre(amplitude_pct=step_pct)
+        if wanted["coupling"]:
+            plan["coupling", None] = manoeuvres.coupling_manoeuvre(aircraft)
+        for settings in dict.fromkeys(key for key, _ in wanted["turbulence"]):
+            records, duration_s = settings
+            levels = tuple(level for key, level in wanted["turbulence"] if key == settings)
+            plan["turbulence", settings] = turbulence_manoeuvre(
+                aircraft, self.trim, levels, records=records, duration_s=duration_s
+            )
+        return plan
+
     @functools.cached_property
+    def flown(self) -> dict[tuple[str, Hashable], object]:
+        """The result of every manoeuvre of :meth:`flight_plan`, flown as one batch."""
+        plan = self.flight_plan()
+        records = sum(m.n_records for m in plan.values())
+        self.log.stage(
+            f"fly {records} records in one batch at {self.where}: "
+            + "; ".join(m.label for m in plan.values())
+        )
+        results = manoeuvres.fly(self.aircraft, self.trim, list(plan.values()))
+        return dict(zip(plan, results, strict=True))
+
+    @property
     def identified(self) -> dict:
-        axes = sorted(self.requests["identified_bandwidth"])
-        expected = {a: self.analytic_bandwidth(a, (0.1, 300.0)) for a in axes}
-        self.log.stage(f"fly frequency sweeps ({', '.join(axes)}) at {self.where}")
-        return manoeuvres.identified_bandwidth(self.aircraft, self.trim, tuple(axes), expected)
+        return self.flown["identified_bandwidth", None]
 
     @functools.cached_property
     def bare_airframe_modes(self) -> list[Mode]:
         return bare_airframe_modes(self.aircraft, self.trim)
 
-    @functools.cached_property
+    @property
     def control_power(self) -> dict:
-        self.log.stage(f"fly full-stick inputs (control power) at {self.where}")
-        return manoeuvres.control_power(self.aircraft, self.trim)
+        return self.flown["control_power", None]
 
-    @functools.cache  # noqa: B019 - one evidence object per run
     def quickness(self, axis: str, changes_deg: tuple[float, ...]):
-        self.log.stage(
-            f"fly {len(changes_deg)} {axis} attitude changes (quickness) at {self.where}"
-        )
-        return manoeuvres.quickness_study(self.aircraft, self.trim, axis, changes_deg)
+        return self.flown["quickness", (axis, tuple(changes_deg))]
 
-    @functools.cache  # noqa: B019
     def heave(self, step_pct: float):
-        self.log.stage(f"fly a {step_pct:g} % collective step (heave) at {self.where}")
-        return manoeuvres.heave_study(self.aircraft, self.trim, amplitude_pct=step_pct)
+        return self.flown["heave", step_pct]
 
-    @functools.cached_property
+    @property
     def coupling(self):
-        self.log.stage(f"fly pitch and roll inputs (coupling) at {self.where}")
-        return manoeuvres.coupling_study(self.aircraft, self.trim)
+        return self.flown["coupling", None]
 
-    @functools.cache  # noqa: B019
     def turbulence(self, records: int, duration_s: float) -> dict[str, dict]:
-        """Every turbulence level the plan asks for here with these settings, one batch."""
-        wanted = (records, duration_s)
-        levels = tuple(level for key, level in self.requests["turbulence"] if key == wanted)
-        self.log.stage(
-            f"fly {records} turbulence records of {duration_s:g} s per level "
-            f"({', '.join(levels)}) at {self.where}"
-        )
-        return turbulence_response(
-            self.aircraft, self.trim, levels, records=records, duration_s=duration_s
-        )
+        """Every turbulence level the plan asks for here with these settings."""
+        return self.flown["turbulence", (records, duration_s)]
 
 
 def run_assessment(
@@ -382,14 +418,16 @@ def run_failures(
         log.stage(f"failure case {case.id}: {len(spec.checks)} checks on the failed aircraft")
         failed = apply_failure(aircraft, case)
         failed_evidence: dict[str, ConditionEvidence | AnalysisError] = {}
-        for check_id in spec.checks:
-            check = by_id[check_id].model_copy(
-                update={"id": f"{check_id}@{case.id}", "gate": spec.gate}
-            )
+        failed_checks = [
+            by_id[check_id].model_copy(update={"id": f"{check_id}@{case.id}", "gate": spec.gate})
+            for check_id in spec.checks
+        ]
+        for check in failed_checks:
             if check.condition not in failed_evidence:
+                here = [c for c in failed_checks if c.condition == check.condition]
                 try:
                     failed_evidence[check.condition] = ConditionEvidence(
-                        failed, conditions[check.condition], plan, log
+                        failed, conditions[check.condition], plan, log, here
                     )
                 except AnalysisError as exc:
                     failed_evidence[check.condition] = exc

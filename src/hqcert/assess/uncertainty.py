@@ -321,7 +321,8 @@ def metric_summary(frame: pd.DataFrame | montecarlo.Batches) -> dict:
 
 
 def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[str, pd.DataFrame]:
-    """Per quickness check, the flown points of the first ``nonlinear_samples`` samples."""
+    """Per quickness check, the flown points of the first ``nonlinear_samples`` samples; the
+    quickness checks of a condition are flown together (one batch per sample batch)."""
     columns = [j for j, i in enumerate(design.ids) if nonlinear_path(i)]
     if spec.nonlinear_samples == 0 or not columns:
         return {}
@@ -332,26 +333,28 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
         held=design.rows(0, n)[:, columns],
         distributions=tuple(design.distributions[j] for j in columns),
     )
+    flown = [c for c in plan.checks if kind_of(c).sampled(c) == "flown"]
     out = {}
-    for check in plan.checks:
-        if kind_of(check).sampled(check) != "flown":
-            continue
+    for condition in dict.fromkeys(c.condition for c in flown):
+        checks = [c for c in flown if c.condition == condition]
+        changes: dict[str, dict[float, None]] = {}  # per axis, the union of its checks' changes
+        for check in checks:
+            changes.setdefault(check.axis, {}).update(dict.fromkeys(check.changes_deg))
         study = montecarlo.QuicknessStudy(
             aircraft,
-            evidence[check.condition].trim,
-            check.axis,
-            tuple(check.changes_deg),
+            evidence[condition].trim,
+            tuple((axis, tuple(c)) for axis, c in changes.items()),
             subset.ids,
         )
-        name = f"quickness-{safe_name(check.id)}"
+        name = f"quickness-{safe_name(condition)}"
         store = None if options.store is None else options.store / name
-        label = f"Monte Carlo {check.id}"
-        flights = 4 * len(check.changes_deg)  # manoeuvres flown per sample
+        label = f"Monte Carlo quickness at {condition} ({', '.join(changes)})"
+        flights = 4 * sum(len(c) for c in changes.values())  # manoeuvres flown per sample
         batch = spec.batch_samples(n)
         if spec.batch_size is not None:
             batch = max(1, spec.batch_size // flights)
         options.log.stage(_study_line(label, "nonlinear model", n, batch))
-        out[check.id] = montecarlo.run(
+        frame = montecarlo.run(
             montecarlo.evaluate_quickness,
             study,
             subset,
@@ -362,6 +365,13 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
             store=store,
             progress=functools.partial(options.log.bar, label=label),
         )
+        for check in checks:
+            own = [
+                f"{check.axis}.{c:g}deg.{q}"
+                for c in check.changes_deg
+                for q in ("attitude_change_min_deg", "quickness_per_s")
+            ]
+            out[check.id] = frame[own]
     return out
 
 

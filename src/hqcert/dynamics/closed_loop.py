@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hqcert.dynamics.control_laws import COMMANDS, SENSED, control_law_system
+from hqcert.dynamics.rows import rows_times
 from hqcert.dynamics.vehicle import (
     STATE_INDEX,
     Vehicle,
@@ -50,7 +51,7 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
     alloc = vehicle.allocation
     t_min, t_max = vehicle.thrust_limits_n
     base = np.minimum(np.maximum(virtual[:, :1] * alloc[:, 0], t_min), t_max)
-    for part in (virtual[:, 1:3] @ alloc[:, 1:3].T, virtual[:, 3:4] * alloc[:, 3]):
+    for part in (rows_times(virtual[:, 1:3], alloc[:, 1:3]), virtual[:, 3:4] * alloc[:, 3]):
         part = np.where(vehicle.rotor_stopped, 0.0, part)  # a motor that is off takes no share
         base = base + _largest_fit(base, part, t_min, t_max)[:, None] * part
     return np.minimum(np.maximum(base, t_min), t_max)
@@ -143,7 +144,7 @@ class ClosedLoopVehicle:
         """Signals entering the delay lines: sensed deviations and controller commands."""
         sensed = sensed_signals(x[:, : self.n_vehicle]) - self._sensed0
         xk = x[:, self.n_vehicle :]
-        commands = xk @ self._c_k.T + self._controller_inputs(u, w) @ self._d_k.T
+        commands = rows_times(xk, self._c_k) + rows_times(self._controller_inputs(u, w), self._d_k)
         return np.hstack([sensed, commands])
 
     def actuator_commands(self, x: np.ndarray, u: np.ndarray, w: np.ndarray):
@@ -164,7 +165,7 @@ class ClosedLoopVehicle:
         veh = self.vehicle
         xv = x[:, : self.n_vehicle]
         xk = x[:, self.n_vehicle :]
-        xk_dot = xk @ self._a_k.T + self._controller_inputs(u, w) @ self._b_k.T
+        xk_dot = rows_times(xk, self._a_k) + rows_times(self._controller_inputs(u, w), self._b_k)
         omega_cmd, push_cmd = self.actuator_commands(x, u, w)
         omega = xv[:, veh.rotor_slice]
         rate_max = veh.omega_rate_max_rad_s2

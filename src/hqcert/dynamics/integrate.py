@@ -133,6 +133,7 @@ def simulate_rk4(
     u: np.ndarray,
     *,
     zero_delay_passes: int = 2,
+    n_steps: np.ndarray | None = None,
 ) -> TimeHistory:
     """Integrate a batch with fixed-step RK4 and exact-in-time delay lines.
 
@@ -152,6 +153,11 @@ def simulate_rk4(
     zero_delay_passes : int
         Evaluations of ``delay_inputs`` per stage resolving ``w = z`` on zero-delay channels,
         starting from the previous value; a chain of ``m`` zero-delay levels needs ``m``.
+    n_steps : array_like of int, shape (n_samples,), optional
+        Steps each sample is integrated (default all ``n_t - 1``): records of different lengths
+        flown in one batch. After its last step a sample's state is held (and not checked for
+        divergence); its history up to that step is what it would be flown alone, since every
+        operation on the batch is row by row.
 
     Returns
     -------
@@ -160,8 +166,8 @@ def simulate_rk4(
     Raises
     ------
     InputError
-        Bad shapes, a non-uniform grid, a negative delay or a step larger than the smallest
-        positive delay.
+        Bad shapes, a non-uniform grid, a negative delay, a step larger than the smallest
+        positive delay or step counts outside ``0 .. n_t - 1``.
     AnalysisError
         When the state becomes non-finite (the time and the samples are named).
     """
@@ -174,6 +180,8 @@ def simulate_rk4(
             f"{positive.min():.6g} s; the largest allowed step is {positive.min():.6g} s"
         )
     n_s, n_t = problem.u.shape[:2]
+    last_step = _step_counts(n_steps, n_s, n_t)
+    first_held = n_t if last_step is None else int(last_step.min())
     _check_system_outputs(system, problem.t_s[0], problem.x0, problem.u[:, 0], problem.z0)
     lines = _DelayLines(problem.z0, problem.delays_s / h, n_t, zero_delay_passes)
     x = np.empty((n_s, n_t, system.n_states))
@@ -199,6 +207,8 @@ def simulate_rk4(
             w = lines.at_stage(system, t_next, x_stage, u_next, lines.delayed(n, 2), w)
             k4 = f(t_next, x_stage, u_next, w)
             x_next = x_n + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+            if n >= first_held:
+                x_next = np.where((n >= last_step)[:, None], x_n, x_next)
             diverged = ~np.isfinite(x_next).all(axis=1)
             if diverged.any():
                 raise AnalysisError(
@@ -373,6 +383,19 @@ class _DelayLines:
             z = system.delay_inputs(t, x, u, w)
             w = np.where(self.zero, z, w)
         return w, z
+
+
+def _step_counts(n_steps, n_s: int, n_t: int) -> np.ndarray | None:
+    """The per-sample step counts of :func:`simulate_rk4`, or None when every sample flies the
+    whole grid."""
+    if n_steps is None:
+        return None
+    counts = np.asarray(n_steps)
+    if counts.shape != (n_s,) or not np.issubdtype(counts.dtype, np.integer):
+        raise InputError(f"n_steps must be {n_s} integers (one per sample), got {counts!r}")
+    if counts.min() < 0 or counts.max() > n_t - 1:
+        raise InputError(f"n_steps must lie in 0 .. {n_t - 1} (the grid's steps)")
+    return None if counts.min() == n_t - 1 else counts
 
 
 def _validated(system, x0, z0, t_s, u, zero_delay_passes) -> _Problem:

@@ -140,6 +140,7 @@ def simulate(
     rtol: float = 1e-10,
     atol: float = 1e-12,
     wind=None,
+    n_steps: np.ndarray | None = None,
 ) -> Simulation:
     """Fly pilot inputs from a trim point.
 
@@ -164,6 +165,9 @@ def simulate(
     wind : Wind, optional
         Air-mass motion (:mod:`hqcert.dynamics.wind`: steady wind, turbulence or gust records,
         batched per sample) for the nominal closed loop; give a ``system`` its own wind instead.
+    n_steps : (n_samples,) int, optional
+        RK4 steps of each sample (records of different lengths in one batch; see
+        :func:`~hqcert.dynamics.integrate.simulate_rk4`).
     """
     t_s = np.asarray(t_s, dtype=float)
     if isinstance(pilot, Mapping):
@@ -175,8 +179,10 @@ def simulate(
     x0 = system.initial_state(n)
     z0 = system.initial_delay_history(n)
     if method == "rk4":
-        history = simulate_rk4(system, x0, z0, t_s, np.asarray(pilot, dtype=float))
+        history = simulate_rk4(system, x0, z0, t_s, np.asarray(pilot, dtype=float), n_steps=n_steps)
     elif method == "solve_ivp":
+        if n_steps is not None:
+            raise InputError("n_steps is an option of the rk4 method only")
         history = simulate_solve_ivp(
             system, x0, z0, t_s, np.asarray(pilot, dtype=float), rtol=rtol, atol=atol
         )

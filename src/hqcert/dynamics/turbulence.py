@@ -63,6 +63,7 @@ import numpy as np
 from pydantic import Field
 from scipy.linalg import expm, solve_continuous_lyapunov
 
+from hqcert.dynamics.rows import rows_times
 from hqcert.dynamics.wind import (
     FOOT_M,
     KNOT_M_S,
@@ -574,14 +575,13 @@ def turbulence_record(
     draws = np.empty((n_t, n_samples, n_x))
     for i in range(n_samples):  # one stream per sample: independent of the batch size
         draws[:, i] = sample_generator(root, first_sample + i).standard_normal((n_t, n_x))
-    # Row-wise products (einsum, not BLAS): a BLAS kernel's rounding depends on how many rows
-    # it is given, and a sample's record must not depend on the batch it is drawn in.
-    noise = _rows_times(draws, root_q)
+    # row-wise products: a sample's record must not depend on the batch it is drawn in
+    noise = rows_times(draws, root_q)
     x = np.empty((n_t, n_samples, n_x))
-    x[0] = _rows_times(draws[0], root_p)
+    x[0] = rows_times(draws[0], root_p)
     for k in range(n_t - 1):
-        x[k + 1] = _rows_times(x[k], phi) + noise[k + 1]
-    y = np.transpose(_rows_times(x, turbulence.C), (1, 0, 2))
+        x[k + 1] = rows_times(x[k], phi) + noise[k + 1]
+    y = np.transpose(rows_times(x, turbulence.C), (1, 0, 2))
     return TurbulenceRecord(
         t,
         np.ascontiguousarray(y[..., :3]),
@@ -591,11 +591,6 @@ def turbulence_record(
         tuple(int(k) for k in root.spawn_key),
         int(first_sample),
     )
-
-
-def _rows_times(rows: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """``rows @ matrix.T`` row by row, with a summation order independent of the row count."""
-    return np.einsum("...j,ij->...i", rows, matrix)
 
 
 # ----------------------------------------------------------------------------- levels (data)

@@ -28,6 +28,7 @@ from scipy.interpolate import RectBivariateSpline
 
 from hqcert.dynamics.atmosphere import GRAVITY_M_S2, density_kg_m3
 from hqcert.dynamics.mixer import allocation_matrix
+from hqcert.dynamics.rows import rows_times
 from hqcert.dynamics.tables import Bilinear, LinearRows
 from hqcert.errors import InputError
 from hqcert.model.load import Aircraft, Grid2D
@@ -538,7 +539,7 @@ def point_transfer(position_m: np.ndarray) -> np.ndarray:
 
 def _point_velocity(velocity: np.ndarray, rates: np.ndarray, transfer: np.ndarray):
     """Components (n_s, k) of ``V + omega x r`` at the points of ``transfer`` (6, k, 3)."""
-    local = np.hstack([velocity, rates]) @ transfer.reshape(6, -1)
+    local = rows_times(np.hstack([velocity, rates]), transfer.reshape(6, -1).T)
     return local[:, 0::3], local[:, 1::3], local[:, 2::3]
 
 
@@ -663,7 +664,7 @@ def surface_loads(
     speed = np.sqrt(speed_sq)
     angle = np.arctan2(normal, lu)
     qbar_s = (0.5 * rho * s.area_m2) * speed_sq
-    local_deg = np.degrees(angle + s.incidence_rad + deflection @ s.flap_effect.T)
+    local_deg = np.degrees(angle + s.incidence_rad + rows_times(deflection, s.flap_effect))
     coefficients = s.table(local_deg)  # cl, cd, cm x chord (zero on fins)
     p, q, r = rates[:, 0:1], rates[:, 1:2], rates[:, 2:3]
     rho_v = rho * speed
@@ -681,7 +682,7 @@ def surface_loads(
     fz = np.where(s.vertical, 0.0, fn)
     mx = (
         s.roll_beta_m3 * moment_base
-        + (rho * speed_sq) * (deflection @ s.aileron_m3.T)
+        + (rho * speed_sq) * rows_times(deflection, s.aileron_m3)
         + rho_v * s.roll_p_m4 * p
     )
     mz = s.yaw_beta_m3 * moment_base + rho_v * s.yaw_r_m4 * r
@@ -789,8 +790,8 @@ def rigid_body_derivative(
     g_cth = GRAVITY_M_S2 * cth
     gravity = _columns(-GRAVITY_M_S2 * sth, sphi * g_cth, cphi * g_cth)
     out[:, 0:3] = force / vehicle.mass_kg[:, None] + gravity - _cross(rates, x[:, 0:3])
-    h = (vehicle.inertia_kg_m2 @ rates[:, :, None])[:, :, 0]
-    out[:, 3:6] = (vehicle.inverse_inertia @ (moment - _cross(rates, h))[:, :, None])[:, :, 0]
+    h = np.einsum("...ij,...j->...i", vehicle.inertia_kg_m2, rates)
+    out[:, 3:6] = np.einsum("...ij,...j->...i", vehicle.inverse_inertia, moment - _cross(rates, h))
     yaw_part = q * sphi + r * cphi
     out[:, 6] = p + yaw_part * sth / cth
     out[:, 7] = q * cphi - r * sphi

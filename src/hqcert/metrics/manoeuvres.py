@@ -1,21 +1,28 @@
 """Predicted-HQ metrics flown on the nonlinear model: manoeuvres in, metrics out.
 
-Each study builds the flight-test inputs of one metric, flies them from a trim point as one
-batch (one sample per input size or axis), and measures the response with the time-domain and
-identification metrics. The studies record the inputs they flew.
+Each study is a :class:`Manoeuvre`: the flight-test inputs of one metric (one record per input
+size or axis, on the :data:`STEP_S` grid from t = 0) and how the metric reads its records with
+the time-domain and identification metrics. :func:`fly` flies any set of manoeuvres from one
+trim point as one batch (shorter records padded and cut: the batched integrator's cost per step
+hardly grows with the batch), and the study functions (:func:`quickness_study`,
+:func:`heave_study`, …) fly their own manoeuvre alone through it. The studies record the inputs
+they flew.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from hqcert.axes import AXES, response_type
 from hqcert.dynamics.closed_loop import PILOT_INPUTS, ClosedLoopVehicle
-from hqcert.dynamics.simulate import simulate
+from hqcert.dynamics.integrate import TimeHistory
+from hqcert.dynamics.simulate import Simulation, simulate
 from hqcert.dynamics.trim import TrimResult
 from hqcert.dynamics.vehicle import STATE_INDEX, climb_rate_m_s
+from hqcert.dynamics.wind import SampledWind
 from hqcert.errors import InputError
 from hqcert.ftm.signals import design_sweep, pulse, step
 from hqcert.metrics.bandwidth import BandwidthResult
@@ -57,8 +64,105 @@ def _batch(t_s: np.ndarray, signals: list[tuple[str, np.ndarray]]) -> np.ndarray
     return pilot
 
 
-def _fly(aircraft: Aircraft, result: TrimResult, t_s: np.ndarray, pilot: np.ndarray):
-    return simulate(aircraft, result, t_s, pilot, n_samples=pilot.shape[0]).history
+@dataclass(frozen=True)
+class Manoeuvre:
+    """The records one study flies from a trim, and how the study reads them.
+
+    Attributes
+    ----------
+    label : str
+        What is flown (for a run's log), e.g. ``"pitch quickness"``.
+    t_s : numpy.ndarray, shape (n_t,)
+        Time grid [s]: ``STEP_S`` steps from 0.
+    pilot : numpy.ndarray, shape (n_records, n_t, 5)
+        Pilot-input deviations from trim per record (:data:`PILOT_INPUTS`).
+    measure : callable
+        ``measure(simulation)`` → the study's result, from a
+        :class:`~hqcert.dynamics.simulate.Simulation` holding just its records on ``t_s``.
+    wind : SampledWind, optional
+        Air-mass motion of each record on ``t_s`` (None: calm air).
+    """
+
+    label: str
+    t_s: np.ndarray
+    pilot: np.ndarray
+    measure: Callable[[Simulation], object]
+    wind: SampledWind | None = None
+
+    @property
+    def n_records(self) -> int:
+        return self.pilot.shape[0]
+
+
+def fly(aircraft: Aircraft, result: TrimResult, manoeuvres: Sequence[Manoeuvre]) -> list:
+    """Fly manoeuvres from one trim point as one batch; each one's result, in order.
+
+    Records shorter than the longest are padded (zero stick, calm air) and each sample is
+    integrated over its own record only (``n_steps``), then cut: every operation on the batch
+    is row by row, so a record gives the same numbers as flown alone. Manoeuvres whose time
+    grids are not prefixes of one another fly in separate batches.
+    """
+    out: list = [None] * len(manoeuvres)
+    for group in _grid_groups(manoeuvres):
+        members = [manoeuvres[i] for i in group]
+        t, pilot, n_steps, wind, rows = _stacked(members)
+        sim = simulate(
+            aircraft, result, t, pilot, n_samples=pilot.shape[0], wind=wind, n_steps=n_steps
+        )
+        for i, m, r in zip(group, members, rows, strict=True):
+            out[i] = m.measure(_records(sim, r, m.t_s.size))
+    return out
+
+
+def _grid_groups(manoeuvres: Sequence[Manoeuvre]) -> list[list[int]]:
+    """Indices of the manoeuvres by shared time grid (each grid a prefix of the longest)."""
+    order = sorted(range(len(manoeuvres)), key=lambda i: -manoeuvres[i].t_s.size)
+    groups: list[list[int]] = []
+    for i in order:
+        t = manoeuvres[i].t_s
+        for group in groups:
+            if np.array_equal(manoeuvres[group[0]].t_s[: t.size], t):
+                group.append(i)
+                break
+        else:
+            groups.append([i])
+    return [sorted(g) for g in groups]
+
+
+def _stacked(manoeuvres: Sequence[Manoeuvre]):
+    """The batch of manoeuvres sharing a grid: time grid, pilot inputs (n, n_t, 5), steps per
+    record, the wind of every record (None when all fly in calm air) and each one's rows."""
+    t = max((m.t_s for m in manoeuvres), key=np.size)
+    n = sum(m.n_records for m in manoeuvres)
+    pilot = np.zeros((n, t.size, len(PILOT_INPUTS)))
+    n_steps = np.empty(n, dtype=np.intp)
+    windy = [m for m in manoeuvres if m.wind is not None]
+    velocity = np.zeros((n, t.size, 3)) if windy else None
+    rates = np.zeros((n, t.size, 3)) if any(m.wind.rates_rad_s is not None for m in windy) else None
+    rows, first = [], 0
+    for m in manoeuvres:
+        r = slice(first, first + m.n_records)
+        pilot[r, : m.t_s.size] = m.pilot
+        n_steps[r] = m.t_s.size - 1
+        if m.wind is not None:
+            if m.wind.frame != "body" or not np.array_equal(m.wind.t_s, m.t_s):
+                raise InputError(f"{m.label}: its wind must be in body axes on its time grid")
+            velocity[r, : m.t_s.size] = m.wind.velocity_m_s
+            if m.wind.rates_rad_s is not None:
+                rates[r, : m.t_s.size] = m.wind.rates_rad_s
+        rows.append(r)
+        first = r.stop
+    wind = None if velocity is None else SampledWind(t, velocity, rates)
+    return t, pilot, n_steps, wind, rows
+
+
+def _records(sim: Simulation, rows, n_t: int) -> Simulation:
+    """The simulation of some rows of a batch, on the first ``n_t`` grid times."""
+    h = sim.history
+    history = TimeHistory(
+        h.t_s[:n_t], h.x[rows, :n_t], h.w[rows, :n_t], h.u[rows, :n_t], h.settings
+    )
+    return Simulation(sim.system, sim.trim, history)
 
 
 def _law(aircraft: Aircraft, axis: str):
@@ -130,15 +234,28 @@ def quickness_study(
     itself, before the translation that follows a held attitude builds up (sideways drift
     brings weathervaning yaw moments that a hovering eVTOL's weak yaw control cannot hold).
     """
+    manoeuvre = quickness_manoeuvre(aircraft, axis, targets_deg, duration_s=duration_s)
+    return fly(aircraft, result, [manoeuvre])[0]
+
+
+def quickness_manoeuvre(
+    aircraft: Aircraft, axis: str, targets_deg: tuple[float, ...], *, duration_s: float = 3.0
+) -> Manoeuvre:
+    """The manoeuvre of :func:`quickness_study`: one record per attitude change; its result a
+    :class:`QuicknessStudy`."""
     _, attitude, rate = _CHANNELS[axis]
     t = _time(duration_s)
     pilot, kind, amplitudes = _quickness_pilot(aircraft, axis, targets_deg, t)
-    history = _fly(aircraft, result, t, pilot)
-    points = tuple(
-        attitude_quickness(t, history.x[k, :, attitude], history.x[k, :, rate], start_s=START_S)
-        for k in range(len(targets_deg))
-    )
-    return QuicknessStudy(axis, tuple(targets_deg), kind, tuple(amplitudes), points)
+
+    def measure(sim: Simulation) -> QuicknessStudy:
+        x = sim.history.x
+        points = tuple(
+            attitude_quickness(t, x[k, :, attitude], x[k, :, rate], start_s=START_S)
+            for k in range(len(targets_deg))
+        )
+        return QuicknessStudy(axis, tuple(targets_deg), kind, tuple(amplitudes), points)
+
+    return Manoeuvre(f"{axis} quickness", t, pilot, measure)
 
 
 def _quickness_pilot(aircraft: Aircraft, axis: str, targets_deg, t: np.ndarray):
@@ -166,42 +283,63 @@ def _quickness_pilot(aircraft: Aircraft, axis: str, targets_deg, t: np.ndarray):
 def sampled_quickness(
     aircraft: Aircraft,
     result: TrimResult,
-    axis: str,
-    targets_deg: tuple[float, ...],
+    studies: Sequence[tuple[str, tuple[float, ...]]],
     system: ClosedLoopVehicle,
     *,
     duration_s: float = 3.0,
-) -> tuple[np.ndarray, np.ndarray]:
-    """The quickness study flown by every sample of a closed loop with per-sample parameters.
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Quickness studies of several axes flown by every sample of a closed loop with
+    per-sample parameters, all in one batch.
 
     Parameters
     ----------
+    studies : sequence of (axis, attitude changes [deg])
+        The studies each sample flies (``k`` records in all: one per change).
     system : ClosedLoopVehicle
-        Closed loop whose vehicle holds ``n_mc × len(targets_deg)`` samples, sample-major
-        (sample ``i`` flies change ``k`` in record ``i * len(targets_deg) + k``).
+        Closed loop whose vehicle holds ``n_mc × k`` samples, sample-major (sample ``i`` flies
+        the records ``i * k`` to ``i * k + k - 1``, the studies in order).
 
     Returns
     -------
-    min_change_deg, quickness_per_s : numpy.ndarray, shape (n_mc, len(targets_deg))
-        NaN where a point is undefined.
+    list of (min_change_deg, quickness_per_s)
+        Per study, two arrays of shape (n_mc, len(changes)); NaN where a point is undefined.
     """
-    _, attitude, rate = _CHANNELS[axis]
-    t = _time(duration_s)
-    pilot, _, _ = _quickness_pilot(aircraft, axis, targets_deg, t)
-    k = len(targets_deg)
+    manoeuvres = [
+        quickness_manoeuvre(aircraft, axis, tuple(changes), duration_s=duration_s)
+        for axis, changes in studies
+    ]
+    t, pilot, n_steps, _, rows = _stacked(manoeuvres)
+    k = pilot.shape[0]
     n_records = system.vehicle.n_samples
     if n_records % k:
         raise InputError(f"closed loop has {n_records} samples, not a multiple of {k} changes")
-    history = simulate(
-        aircraft, result, t, np.tile(pilot, (n_records // k, 1, 1)), system=system
-    ).history
-    points = [
-        attitude_quickness(t, history.x[j, :, attitude], history.x[j, :, rate], start_s=START_S)
-        for j in range(n_records)
-    ]
-    change = np.array([np.nan if p.min_change_deg is None else p.min_change_deg for p in points])
-    quick = np.array([np.nan if p.q_per_s is None else p.q_per_s for p in points])
-    return change.reshape(-1, k), quick.reshape(-1, k)
+    n_mc = n_records // k
+    sim = simulate(
+        aircraft,
+        result,
+        t,
+        np.tile(pilot, (n_mc, 1, 1)),
+        system=system,
+        n_steps=np.tile(n_steps, n_mc),
+    )
+    out = []
+    for m, r in zip(manoeuvres, rows, strict=True):
+        flown = [
+            m.measure(_records(sim, slice(i * k + r.start, i * k + r.stop), t.size))
+            for i in range(n_mc)
+        ]
+        change = [
+            [np.nan if p.min_change_deg is None else p.min_change_deg for p in f.points]
+            for f in flown
+        ]
+        quick = [[np.nan if p.q_per_s is None else p.q_per_s for p in f.points] for f in flown]
+        out.append(
+            (
+                np.array(change, dtype=float).reshape(n_mc, -1),
+                np.array(quick, dtype=float).reshape(n_mc, -1),
+            )
+        )
+    return out
 
 
 @dataclass(frozen=True)
@@ -238,35 +376,55 @@ def control_power(
     stick_pct: float = 100.0,
 ) -> dict[str, ControlPower]:
     """Full-stick steps in both directions on each axis (one batch of 2 × axes samples)."""
+    manoeuvre = control_power_manoeuvre(axes, duration_s=duration_s, stick_pct=stick_pct)
+    return fly(aircraft, result, [manoeuvre])[0]
+
+
+def control_power_manoeuvre(
+    axes=("pitch", "roll", "yaw"), *, duration_s: float = 4.0, stick_pct: float = 100.0
+) -> Manoeuvre:
+    """The manoeuvre of :func:`control_power`; its result a dict axis → :class:`ControlPower`."""
     t = _time(duration_s)
     signals = [
         (_CHANNELS[a][0], step(t, sign * stick_pct, start_s=START_S))
         for a in axes
         for sign in (1.0, -1.0)
     ]
-    history = _fly(aircraft, result, t, _batch(t, signals))
-    out = {}
-    for k, axis in enumerate(axes):
-        rate = _CHANNELS[axis][2]
-        pos, neg = (
-            achieved_rate(
-                t, history.x[2 * k + j, :, rate], start_s=START_S, window_s=t[-1] - START_S
+
+    def measure(sim: Simulation) -> dict[str, ControlPower]:
+        x = sim.history.x
+        out = {}
+        for k, axis in enumerate(axes):
+            rate = _CHANNELS[axis][2]
+            pos, neg = (
+                achieved_rate(t, x[2 * k + j, :, rate], start_s=START_S, window_s=t[-1] - START_S)
+                for j in (0, 1)
             )
-            for j in (0, 1)
-        )
-        out[axis] = ControlPower(axis, stick_pct, pos, neg)
-    return out
+            out[axis] = ControlPower(axis, stick_pct, pos, neg)
+        return out
+
+    return Manoeuvre("full-stick control power", t, _batch(t, signals), measure)
 
 
 def heave_study(
     aircraft: Aircraft, result: TrimResult, *, amplitude_pct: float = 10.0, duration_s: float = 7.0
 ) -> HeaveFit:
     """Collective step in hover; first-order-with-delay fit of the vertical rate."""
+    manoeuvre = heave_manoeuvre(amplitude_pct=amplitude_pct, duration_s=duration_s)
+    return fly(aircraft, result, [manoeuvre])[0]
+
+
+def heave_manoeuvre(*, amplitude_pct: float = 10.0, duration_s: float = 7.0) -> Manoeuvre:
+    """The manoeuvre of :func:`heave_study`; its result a :class:`HeaveFit`."""
     t = _time(duration_s)
     collective = step(t, amplitude_pct, start_s=START_S)
-    history = _fly(aircraft, result, t, _batch(t, [("d_col", collective)]))
-    h_dot = climb_rate_m_s(history.x[0])
-    return heave_fit(t, h_dot - h_dot[0], collective)
+
+    def measure(sim: Simulation) -> HeaveFit:
+        h_dot = climb_rate_m_s(sim.history.x[0])
+        return heave_fit(t, h_dot - h_dot[0], collective)
+
+    pilot = _batch(t, [("d_col", collective)])
+    return Manoeuvre(f"{amplitude_pct:g} % collective step", t, pilot, measure)
 
 
 @dataclass(frozen=True)
@@ -287,6 +445,14 @@ def coupling_study(
     aircraft: Aircraft, result: TrimResult, *, change_deg: float = 10.0, window_s: float = 4.0
 ) -> CouplingStudy:
     """Attitude changes on pitch and on roll (one batch); off-axis ratio within the window."""
+    manoeuvre = coupling_manoeuvre(aircraft, change_deg=change_deg, window_s=window_s)
+    return fly(aircraft, result, [manoeuvre])[0]
+
+
+def coupling_manoeuvre(
+    aircraft: Aircraft, *, change_deg: float = 10.0, window_s: float = 4.0
+) -> Manoeuvre:
+    """The manoeuvre of :func:`coupling_study`; its result a :class:`CouplingStudy`."""
     t = _time(START_S + window_s + 0.5)
     signals = []
     for axis in ("pitch", "roll"):
@@ -297,25 +463,28 @@ def coupling_study(
             else pulse(t, amplitude, width, start_s=START_S)
         )
         signals.append((_CHANNELS[axis][0], sig))
-    history = _fly(aircraft, result, t, _batch(t, signals))
-    x_pitch, x_roll = history.x[0], history.x[1]
-    theta, phi = STATE_INDEX["theta"], STATE_INDEX["phi"]
-    return CouplingStudy(
-        pitch_roll_coupling(
-            t,
-            x_pitch[:, theta] - x_pitch[0, theta],
-            x_pitch[:, phi] - x_pitch[0, phi],
-            start_s=START_S,
-            window_s=window_s,
-        ),
-        pitch_roll_coupling(
-            t,
-            x_roll[:, phi] - x_roll[0, phi],
-            x_roll[:, theta] - x_roll[0, theta],
-            start_s=START_S,
-            window_s=window_s,
-        ),
-    )
+
+    def measure(sim: Simulation) -> CouplingStudy:
+        x_pitch, x_roll = sim.history.x[0], sim.history.x[1]
+        theta, phi = STATE_INDEX["theta"], STATE_INDEX["phi"]
+        return CouplingStudy(
+            pitch_roll_coupling(
+                t,
+                x_pitch[:, theta] - x_pitch[0, theta],
+                x_pitch[:, phi] - x_pitch[0, phi],
+                start_s=START_S,
+                window_s=window_s,
+            ),
+            pitch_roll_coupling(
+                t,
+                x_roll[:, phi] - x_roll[0, phi],
+                x_roll[:, theta] - x_roll[0, theta],
+                start_s=START_S,
+                window_s=window_s,
+            ),
+        )
+
+    return Manoeuvre("pitch and roll coupling", t, _batch(t, signals), measure)
 
 
 @dataclass(frozen=True)
@@ -369,6 +538,23 @@ def identified_bandwidth(
     beyond the analysis band 0.5 ω_BW to 2.5 ω180 at each end; the response is identified over
     the analysis band (window lengths from :func:`window_lengths_s`).
     """
+    manoeuvre = sweep_manoeuvre(
+        aircraft, axes, expected, amplitude_pct=amplitude_pct, records=records, sweep_s=sweep_s
+    )
+    return fly(aircraft, result, [manoeuvre])[0]
+
+
+def sweep_manoeuvre(
+    aircraft: Aircraft,
+    axes: tuple[str, ...],
+    expected: dict[str, BandwidthResult],
+    *,
+    amplitude_pct: float = 5.0,
+    records: int = 2,
+    sweep_s: float = SWEEP_S,
+) -> Manoeuvre:
+    """The manoeuvre of :func:`identified_bandwidth`; its result a dict axis →
+    :class:`IdentifiedBandwidth`."""
     designs = {}
     for axis in axes:
         analytic = expected[axis]
@@ -394,27 +580,31 @@ def identified_bandwidth(
         for record in range(records):
             sign = 1.0 if record % 2 == 0 else -1.0  # mirrored records
             signals.append((_CHANNELS[axis][0], sign * d.signal(t)))
-    history = _fly(aircraft, result, t, _batch(t, signals))
     law_kind = {a: response_type(aircraft.spec.control_laws, a) for a in axes}
-    out = {}
-    for j, axis in enumerate(axes):
-        name, attitude, _ = _CHANNELS[axis]
-        rows = range(j * records, (j + 1) * records)
-        u = [history.u[k][:, PILOT_INPUTS.index(name)] for k in rows]
-        y = [history.x[k][:, attitude] - history.x[k][0, attitude] for k in rows]
-        analysis = (
-            ANALYSIS_MIN_PER_OMEGA_BW * expected[axis].omega_bw_rad_s,
-            ANALYSIS_MAX_PER_OMEGA_180 * expected[axis].omega_180_rad_s,
-        )
-        ident = identify(
-            t,
-            u,
-            y,
-            omega_min_rad_s=analysis[0],
-            omega_max_rad_s=analysis[1],
-            window_lengths_s=window_lengths_s(analysis[0], sweep_s),
-        )
-        d = designs[axis]
-        metric, flags = bandwidth_of_identified(ident, response_type=law_kind[axis])
-        out[axis] = IdentifiedBandwidth(axis, ident, metric, flags, asdict(d))
-    return out
+
+    def measure(sim: Simulation) -> dict[str, IdentifiedBandwidth]:
+        history = sim.history
+        out = {}
+        for j, axis in enumerate(axes):
+            name, attitude, _ = _CHANNELS[axis]
+            rows = range(j * records, (j + 1) * records)
+            u = [history.u[k][:, PILOT_INPUTS.index(name)] for k in rows]
+            y = [history.x[k][:, attitude] - history.x[k][0, attitude] for k in rows]
+            analysis = (
+                ANALYSIS_MIN_PER_OMEGA_BW * expected[axis].omega_bw_rad_s,
+                ANALYSIS_MAX_PER_OMEGA_180 * expected[axis].omega_180_rad_s,
+            )
+            ident = identify(
+                t,
+                u,
+                y,
+                omega_min_rad_s=analysis[0],
+                omega_max_rad_s=analysis[1],
+                window_lengths_s=window_lengths_s(analysis[0], sweep_s),
+            )
+            metric, flags = bandwidth_of_identified(ident, response_type=law_kind[axis])
+            out[axis] = IdentifiedBandwidth(axis, ident, metric, flags, asdict(designs[axis]))
+        return out
+
+    label = f"frequency sweeps ({', '.join(axes)})"
+    return Manoeuvre(label, t, _batch(t, signals), measure)

@@ -182,12 +182,13 @@ def evaluate_linear(study: LinearStudy, batch: tuple[int, np.ndarray]) -> pd.Dat
 
 @dataclass(frozen=True)
 class QuicknessStudy:
-    """What a batch of sampled quickness studies needs (sent once to every worker)."""
+    """What a batch of sampled quickness studies needs (sent once to every worker): the
+    attitude changes of each axis ``studies`` (``(axis, changes_deg)`` pairs, one per axis),
+    all flown from one trim, every sample's records of every axis in one batch."""
 
     aircraft: Aircraft
     trim: TrimResult
-    axis: str
-    changes_deg: tuple[float, ...]
+    studies: tuple[tuple[str, tuple[float, ...]], ...]
     ids: tuple[str, ...]
 
     def digest(self) -> str:
@@ -195,8 +196,7 @@ class QuicknessStudy:
             (
                 sorted(self.aircraft.file_sha256.items()),
                 self.trim.point.x.tobytes(),
-                self.axis,
-                self.changes_deg,
+                self.studies,
                 self.ids,
             )
         )
@@ -204,17 +204,17 @@ class QuicknessStudy:
 
 
 def evaluate_quickness(study: QuicknessStudy, batch: tuple[int, np.ndarray]) -> pd.DataFrame:
-    """Quickness points of one batch ``(first sample, values)``: Δ_min and Q per change."""
+    """Quickness points of one batch ``(first sample, values)``: Δ_min and Q per axis and
+    change (columns ``<axis>.<change>deg.attitude_change_min_deg`` and ``….quickness_per_s``)."""
     start, values = batch
-    k = len(study.changes_deg)
+    k = sum(len(changes) for _, changes in study.studies)
     system = sampled_closed_loop(study.aircraft, study.trim, study.ids, values, repeat=k)
-    change, quick = sampled_quickness(
-        study.aircraft, study.trim, study.axis, study.changes_deg, system
-    )
+    flown = sampled_quickness(study.aircraft, study.trim, study.studies, system)
     columns = {}
-    for i, target in enumerate(study.changes_deg):
-        columns[f"{study.axis}.{target:g}deg.attitude_change_min_deg"] = change[:, i]
-        columns[f"{study.axis}.{target:g}deg.quickness_per_s"] = quick[:, i]
+    for (axis, changes), (change, quick) in zip(study.studies, flown, strict=True):
+        for i, target in enumerate(changes):
+            columns[f"{axis}.{target:g}deg.attitude_change_min_deg"] = change[:, i]
+            columns[f"{axis}.{target:g}deg.quickness_per_s"] = quick[:, i]
     return pd.DataFrame(columns, index=pd.RangeIndex(start, start + len(values), name="sample"))
 
 

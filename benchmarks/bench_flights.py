@@ -1,0 +1,67 @@
+"""The manoeuvres of one flight condition flown one by one against one batch, in the same run.
+
+Case: the bundled plan's hover condition and the manoeuvres its checks ask for (frequency
+sweeps in pitch and roll, quickness series in pitch, roll and yaw, full-stick control power,
+the heave step, the coupling steps and two turbulence records per level), built by the run's
+flight plan (:class:`hqcert.assess.run.ConditionEvidence`). The script flies each manoeuvre alone
+(:func:`hqcert.metrics.manoeuvres.fly` of one, as every study flew before) and all of them as one
+batch, prints both CPU times (``time.process_time``, which a shared machine disturbs less than the
+wall clock), their ratio, and whether every result is the same both ways.
+
+Run: ``python benchmarks/bench_flights.py``.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+
+import numpy as np
+
+from hqcert.assess.plan import load_plan
+from hqcert.assess.run import ConditionEvidence
+from hqcert.metrics.manoeuvres import fly
+from hqcert.model.load import load_model
+from hqcert.resources import data_dir
+
+CONDITION = "hover"
+
+
+def _plain(value):
+    """A study result as JSON-able data (for comparing the two ways of flying)."""
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value.to_dict() if hasattr(value, "to_dict") else value
+
+
+def main() -> None:
+    plan, model_path = load_plan(data_dir("models") / "polimi-evtol" / "plans" / "hover.yaml")
+    aircraft = load_model(model_path)
+    condition = next(c for c in plan.conditions if c.name == CONDITION)
+    evidence = ConditionEvidence(aircraft, condition, plan)
+    manoeuvres = list(evidence.flight_plan().values())
+    start = time.process_time()
+    alone = [fly(aircraft, evidence.trim, [m])[0] for m in manoeuvres]
+    alone_s = time.process_time() - start
+    start = time.process_time()
+    together = fly(aircraft, evidence.trim, manoeuvres)
+    together_s = time.process_time() - start
+    same = all(
+        json.dumps(_plain(a), default=str) == json.dumps(_plain(b), default=str)
+        for a, b in zip(alone, together, strict=True)
+    )
+    steps = sum(m.t_s.size - 1 for m in manoeuvres)
+    longest = max(m.t_s.size - 1 for m in manoeuvres)
+    records = sum(m.n_records for m in manoeuvres)
+    print(f"case: {len(manoeuvres)} manoeuvres, {records} records at {CONDITION}")
+    for m in manoeuvres:
+        print(f"  {m.label}: {m.n_records} records x {m.t_s.size - 1} steps")
+    print(f"one by one: {alone_s:6.1f} s CPU ({steps} RK4 steps in {len(manoeuvres)} batches)")
+    print(f"one batch:  {together_s:6.1f} s CPU ({longest} RK4 steps of {records} records)")
+    print(f"results identical: {same}")
+    print(f"samples_x_steps_per_s: {np.sum([m.n_records * (m.t_s.size - 1) for m in manoeuvres]) / together_s:.0f}")
+    print(f"speedup: {alone_s / together_s:.2f}x")
+
+
+if __name__ == "__main__":
+    main()
