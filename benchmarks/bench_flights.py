@@ -16,8 +16,6 @@ from __future__ import annotations
 import json
 import time
 
-import numpy as np
-
 from hqcert.assess.plan import load_plan
 from hqcert.assess.run import ConditionEvidence
 from hqcert.metrics.manoeuvres import fly
@@ -53,13 +51,19 @@ def main() -> None:
     steps = sum(m.t_s.size - 1 for m in manoeuvres)
     longest = max(m.t_s.size - 1 for m in manoeuvres)
     records = sum(m.n_records for m in manoeuvres)
+    record_steps = sum(m.n_records * (m.t_s.size - 1) for m in manoeuvres)
     print(f"case: {len(manoeuvres)} manoeuvres, {records} records at {CONDITION}")
     for m in manoeuvres:
         print(f"  {m.label}: {m.n_records} records x {m.t_s.size - 1} steps")
-    print(f"one by one: {alone_s:6.1f} s CPU ({steps} RK4 steps in {len(manoeuvres)} batches)")
-    print(f"one batch:  {together_s:6.1f} s CPU ({longest} RK4 steps of {records} records)")
+    print(
+        f"one by one: {alone_s:6.1f} s CPU ({steps} RK4 steps in {len(manoeuvres)} batches, "
+        f"{record_steps / alone_s:.0f} record-steps/s)"
+    )
+    print(
+        f"one batch:  {together_s:6.1f} s CPU ({longest} RK4 steps of {records} records, "
+        f"{record_steps / together_s:.0f} record-steps/s)"
+    )
     print(f"results identical: {same}")
-    print(f"samples_x_steps_per_s: {np.sum([m.n_records * (m.t_s.size - 1) for m in manoeuvres]) / together_s:.0f}")
     print(f"speedup: {alone_s / together_s:.2f}x")
 
 

@@ -264,3 +264,28 @@ def test_turbulence_record_flown_by_the_reference_vehicle(reference_aircraft, ho
             n_samples=2,
             wind=wind,
         )
+
+
+@pytest.mark.parametrize("shared", [True, False])
+def test_sampled_wind_at_one_time_is_the_linear_interpolation_of_its_record(shared):
+    """The integrator's scalar-time path against the grid interpolation of the record (closed
+    form: linear between samples), and bit for bit against the array-time path."""
+    t = np.linspace(0.0, 2.0, 9)
+    rng = np.random.default_rng(3)
+    n_rec = 1 if shared else 4
+    velocity, rates = rng.normal(size=(n_rec, 9, 3)), rng.normal(size=(n_rec, 9, 3))
+    wind = SampledWind(t, velocity, rates)
+    x = np.zeros((4, 12))
+    for time_s in (0.0, 0.6, 1.125, 2.0):
+        scalar = wind.air_motion(time_s, x)
+        array = wind.air_motion(np.full(4, time_s), x)
+        np.testing.assert_array_equal(scalar.velocity_m_s, array.velocity_m_s)
+        np.testing.assert_array_equal(scalar.rates_rad_s, array.rates_rad_s)
+        for k in range(3):
+            expected = [np.interp(time_s, t, velocity[i % n_rec, :, k]) for i in range(4)]
+            np.testing.assert_allclose(scalar.velocity_m_s[:, k], expected, rtol=1e-12)
+    with pytest.raises(InputError, match="wind record covers"):
+        wind.air_motion(2.5, x)
+    if not shared:
+        with pytest.raises(InputError, match="4 samples for a batch of 3"):
+            wind.air_motion(1.0, np.zeros((3, 12)))

@@ -37,6 +37,7 @@ ground-relative velocity shifted by the wind).
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from typing import Literal, Protocol
 
@@ -255,6 +256,7 @@ class SampledWind:
     rates_rad_s: np.ndarray | None = None
     frame: Literal["body", "ned"] = "body"
     _dt: float = field(init=False, repr=False)
+    _motion: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
         t = np.asarray(self.t_s, dtype=float)
@@ -285,6 +287,9 @@ class SampledWind:
         object.__setattr__(self, "velocity_m_s", velocity)
         object.__setattr__(self, "rates_rad_s", rates)
         object.__setattr__(self, "_dt", dt)
+        # velocity and rates side by side: one interpolation per call
+        motion = velocity if rates is None else np.concatenate([velocity, rates], axis=-1)
+        object.__setattr__(self, "_motion", motion)
 
     @property
     def n_samples(self) -> int:
@@ -353,12 +358,36 @@ class SampledWind:
         frac = np.broadcast_to(frac, (n, 1))
         return values[rows, i] + frac * (values[rows, i + 1] - values[rows, i])
 
+    def _at_time(self, t: float, n: int) -> np.ndarray:
+        """:meth:`_interpolate` of the velocities and rates at one time (the integrator's
+        case), in scalar arithmetic: the same numbers, without the array bookkeeping."""
+        position = (t - float(self.t_s[0])) / self._dt
+        last = self.t_s.size - 1
+        tol = _TIME_RTOL * max(1.0, last)
+        if not -tol <= position <= last + tol:
+            return self._interpolate(self._motion, t, n)  # raises the out-of-record error
+        position = min(max(position, 0.0), float(last))
+        i = min(math.floor(position), last - 1)
+        frac = position - i
+        motion = self._motion
+        if self.n_samples == 1:
+            return np.broadcast_to(
+                motion[0, i] + frac * (motion[0, i + 1] - motion[0, i]), (n, motion.shape[2])
+            )
+        if self.n_samples != n:
+            return self._interpolate(motion, t, n)  # raises the sample-count error
+        return motion[:, i] + frac * (motion[:, i + 1] - motion[:, i])
+
     def air_motion(self, t, x: np.ndarray) -> AirMotion:
         n = x.shape[0]
-        velocity = self._interpolate(self.velocity_m_s, t, n)
+        if np.ndim(t) == 0:
+            motion = self._at_time(float(t), n)
+        else:
+            motion = self._interpolate(self._motion, t, n)
+        velocity = motion[..., :3]
         if self.frame == "ned":
             velocity = ned_to_body(x, velocity)
-        rates = None if self.rates_rad_s is None else self._interpolate(self.rates_rad_s, t, n)
+        rates = None if self.rates_rad_s is None else motion[..., 3:]
         return AirMotion(velocity, rates)
 
     def for_sample(self, i: int) -> SampledWind:
