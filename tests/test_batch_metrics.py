@@ -342,10 +342,10 @@ def test_hidden_mode_seen_by_the_heave_channel():
 
 
 def test_unobserved_approximant_modes_keep_the_fast_heave_path(hover):
-    """The reference vehicle's six sensor delays (equal) are read by four commands: two modes
-    per pole of the sensor approximant stay at the pole, where the loop's value is not finite.
-    They carry no residue: every sample takes the pole-residue path, and its heave fit equals
-    that of the exact zero-order-hold recursion of the Padé-closed heave channel."""
+    """Equal sensor delays on θ and q = θ̇ (and φ, p): the approximant states keep
+    uncontrollable modes at the approximant's poles, where the loop's value is not finite. They
+    carry no residue: every sample takes the pole-residue path, and its heave fit equals that of
+    the exact zero-order-hold recursion of the Padé-closed heave channel."""
     model = hover[0].nominal
     n = 48
     rng = np.random.default_rng(np.random.SeedSequence(12))

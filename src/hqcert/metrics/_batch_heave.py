@@ -190,9 +190,10 @@ def _fast_heave_part(lm, algebra, idx, tau_s, input_delay_s, order, dt_s, n_step
     delta, ddelta, _ = pade_delays(roots, tau_internal, order, derivative=True, channels=channels)
     with np.errstate(all="ignore"):
         res_roots = algebra.root_residues(P, dP, delta, ddelta, 0)
-    # a loop eigenvalue on a pole of a delay's approximant is a mode of approximant states that
-    # nothing observes (six sensor delays read by four commands leave two such modes per pole):
-    # it carries no residue. Its value there is not finite; the Markov check below confirms
+    # a loop eigenvalue on a pole of a delay's approximant is an uncontrollable mode of the
+    # approximant states (equal delays on a signal and on its derivative, theta and q = dtheta/dt:
+    # x_q - dx_theta/dt evolves alone): it carries no residue. The loop's value there is not
+    # finite; the Markov check below confirms the sum without it
     on_pole = _on_approximant_pole(roots, tau_internal[:, channels], order) & moved
     res_roots = np.where(on_pole & ~np.isfinite(res_roots), 0.0, res_roots)
     pole_list = [roots]

@@ -470,18 +470,15 @@ def exact_delays(omega_rad_s: np.ndarray, tau_s: np.ndarray) -> list[np.ndarray]
     omega = np.asarray(omega_rad_s, dtype=float)
     if omega.ndim == 1:
         omega = np.broadcast_to(omega, (tau_s.shape[0], omega.size))
-    out: list[np.ndarray] = []
-    for j in range(tau_s.shape[1]):
-        same = next((i for i in range(j) if np.array_equal(tau_s[:, i], tau_s[:, j])), None)
-        if same is not None:
-            out.append(out[same])
-            continue
+    first, spread = equal_columns(tau_s)
+    values = []
+    for j in first:
         angle = tau_s[:, j, None] * omega
         value = np.empty(angle.shape, dtype=complex)
         value.real = np.cos(angle)
         value.imag = -np.sin(angle)
-        out.append(value)
-    return out
+        values.append(value)
+    return [values[i] for i in spread]
 
 
 def pade_delays(
@@ -540,7 +537,10 @@ def pade_delays(
 def _pade_positive(s, tau_s, channels, derivative, parts, delta, ddelta, dlog_den):
     """The channels with positive delays of :func:`pade_delays` (filled in place)."""
     even, odd, deven, dodd = parts
-    tau = tau_s[:, channels].T[:, :, None]
+    # channels with equal delays in every sample (the sensors, the computation channels) are
+    # evaluated once; ``spread`` maps each channel to its evaluated row
+    first, spread = equal_columns(tau_s[:, channels])
+    tau = tau_s[:, channels[first]].T[:, :, None]
     x = tau * s[None]
     u = x * x
     e_val = np.polyval(even, u) if even.size > 1 else np.full(u.shape, even[0], complex)
@@ -548,16 +548,33 @@ def _pade_positive(s, tau_s, channels, derivative, parts, delta, ddelta, dlog_de
     xo = x * o_val
     d_plus = e_val + xo
     d_minus = e_val - xo
-    delta[channels] = d_minus / d_plus
+    value = d_minus / d_plus
+    delta[channels] = value[spread]
     if derivative:
         de = np.polyval(deven, u) if deven.size > 1 else deven[0]
         do = np.polyval(dodd, u) if dodd.size > 1 else dodd[0]
         xdo = x * do
         r_plus = (de + xdo) / d_plus
         r_minus = (de - xdo) / d_minus
-        ddelta[channels] = -tau * delta[channels] * (r_minus + r_plus)
-        dlog_den = (tau * r_plus).sum(axis=0)
+        ddelta[channels] = (-tau * value * (r_minus + r_plus))[spread]
+        dlog_den = (tau * r_plus)[spread].sum(axis=0)
     return (delta, ddelta, dlog_den) if derivative else delta
+
+
+def equal_columns(tau_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Columns of ``tau_s`` (n_s, k) equal in every sample: the first of each set and, per
+    column, the position of its set in that list (``tau_s[:, first][:, spread] == tau_s``)."""
+    first: list[int] = []
+    spread = np.empty(tau_s.shape[1], dtype=int)
+    for j in range(tau_s.shape[1]):
+        same = next(
+            (a for a, i in enumerate(first) if np.array_equal(tau_s[:, i], tau_s[:, j])), None
+        )
+        if same is None:
+            same = len(first)
+            first.append(j)
+        spread[j] = same
+    return np.array(first, dtype=int), spread
 
 
 @functools.lru_cache(maxsize=16)
