@@ -110,12 +110,18 @@ class UncertaintyResults:
     envelopes: dict = dataclasses.field(default_factory=dict)
     summaries: dict[str, dict] = dataclasses.field(default_factory=dict)
     stores: dict[str, dict] = dataclasses.field(default_factory=dict)
+    per_sample_limit: int | None = None
+
+    @property
+    def kept_samples(self) -> int:
+        """The first samples whose judged values are kept (all below ``per_sample_limit``)."""
+        n = self.design.n_samples
+        return n if self.per_sample_limit is None else min(n, self.per_sample_limit)
 
     @property
     def per_sample_files(self) -> bool:
-        """Whether the per-sample CSV files are written (studies of at most
-        :data:`PER_SAMPLE_LIMIT` samples)."""
-        return self.design.n_samples <= PER_SAMPLE_LIMIT
+        """Whether the per-sample CSV files are written (every sample kept)."""
+        return self.kept_samples == self.design.n_samples
 
     def to_dict(self) -> dict:
         return {
@@ -135,7 +141,7 @@ class UncertaintyResults:
             "executor": self.options.executor,
             "resume": self.stores,
             "per_sample_files": self.per_sample_files,
-            "kept_samples": min(self.design.n_samples, PER_SAMPLE_LIMIT),
+            "kept_samples": self.kept_samples,
             "sobol_indices": self.sobol,
             "muad_envelopes": self.envelopes,
         }
@@ -272,7 +278,17 @@ def run_uncertainty(
         if "store" in frame.attrs:
             stores[name] = frame.attrs["store"]
     return UncertaintyResults(
-        spec, design, metrics, model_error, results, options, sobol, envelopes, summaries, stores
+        spec,
+        design,
+        metrics,
+        model_error,
+        results,
+        options,
+        sobol,
+        envelopes,
+        summaries,
+        stores,
+        PER_SAMPLE_LIMIT,
     )
 
 

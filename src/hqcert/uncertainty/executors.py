@@ -80,16 +80,22 @@ def run_batches(
 
 def _dask(func, shared, batches, scheduler, workers, in_flight):
     distributed = require("distributed", "the Dask executor")
+    dask = require("dask", "the Dask executor")
     Client, LocalCluster = distributed.Client, distributed.LocalCluster
 
     cluster = None
     if scheduler is None:
-        cluster = LocalCluster(
-            n_workers=workers or os.cpu_count() or 1,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-        )
+        # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, which makes glibc
+        # return freed memory at once: the batched metrics' temporaries are then mapped and
+        # zeroed again at every allocation (measured 3-4x slower per batch); leave glibc's
+        # adaptive default.
+        with dask.config.set({"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None}):
+            cluster = LocalCluster(
+                n_workers=workers or os.cpu_count() or 1,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+            )
     try:
         client = Client(cluster if cluster is not None else scheduler, timeout="30s")
     except OSError as exc:
