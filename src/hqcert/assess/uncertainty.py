@@ -57,7 +57,7 @@ INTERACTION_SAMPLES = 4
 
 #: Studies up to this many samples hold every sample's metrics (and write them as CSV); in
 #: larger ones the judged values and design rows of the first this-many samples are kept.
-PER_SAMPLE_LIMIT = 20_000
+PER_SAMPLE_LIMIT = 10_000
 
 
 @dataclass(frozen=True)
