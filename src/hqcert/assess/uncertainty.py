@@ -342,7 +342,7 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
     columns = [j for j, i in enumerate(design.ids) if nonlinear_path(i)]
     if spec.nonlinear_samples == 0 or not columns:
         return {}
-    n = min(spec.nonlinear_samples, design.values.shape[0])
+    n = min(spec.nonlinear_samples, design.n_samples)
     subset = dataclasses.replace(
         design,
         ids=tuple(design.ids[j] for j in columns),

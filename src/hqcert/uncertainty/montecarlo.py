@@ -255,7 +255,7 @@ class Batches:
         """One column over every sample, in sample order (8 bytes per sample)."""
         if self.frames is not None:
             return np.concatenate([self.frames[s][name].to_numpy() for s in self.starts])
-        return np.concatenate([self.saved.load(s, [name])[name].to_numpy() for s in self.starts])
+        return np.concatenate([self.saved.column(s, name) for s in self.starts])
 
 
 def run(evaluate: Callable, study, design: Design, **options) -> pd.DataFrame:

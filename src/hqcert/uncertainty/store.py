@@ -85,6 +85,13 @@ class Resume:
         """The saved batch whose first sample is ``start`` (only ``columns`` when given)."""
         return pd.read_parquet(self.folder / _batch_name(start), columns=columns)
 
+    def column(self, start: int, name: str):
+        """One column of the saved batch whose first sample is ``start``, as a numpy array."""
+        import pyarrow.parquet as pq
+
+        table = pq.read_table(self.folder / _batch_name(start), columns=[name])
+        return table.column(name).to_numpy()
+
     def summary(self) -> dict:
         """Counts and names for the results: reused, recomputed and ignored batches."""
         return {
