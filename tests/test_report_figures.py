@@ -6,6 +6,7 @@ from __future__ import annotations
 import base64
 import re
 import xml.etree.ElementTree as ET
+from types import SimpleNamespace
 
 import control
 import numpy as np
@@ -179,3 +180,27 @@ def test_the_pdf_gets_each_figure_as_an_image_of_the_same_svg():
     assert "<svg" not in out and out.startswith("<p>a</p><figure><img")
     sources = re.findall(r'<img alt="" src="data:image/svg\+xml;base64,([^"]+)">', out)
     assert [base64.b64decode(s).decode() for s in sources] == [f.strip() for f in figures]
+
+
+def test_identified_points_are_one_path_of_dots_at_the_data():
+    result = bandwidth(control.tf([3.0], [1.0, 0.0]), delay_s=0.08)
+    w = np.logspace(-0.5, 1.5, 200)
+    identified = SimpleNamespace(
+        omega_rad_s=w,
+        gain_db=-20 * np.log10(w) + 9.5,
+        phase_deg=-90 - np.degrees(0.08 * w),
+        coherence=np.full(w.size, 0.9),
+    )
+    svg = bode_svg(result, "pitch", identified=identified)
+    assert svg.count("<use") < w.size  # tick marks only (101): no element per point
+    root = ET.fromstring(svg)
+    dots = [p for p in root.iter(f"{SVG}path") if "stroke-linecap: round" in p.get("style", "")]
+    assert len(dots) == 2  # gain and phase
+    for path in dots:
+        numbers = np.array(re.findall(r"-?\d+\.?\d*", path.get("d")), dtype=float).reshape(-1, 4)
+        assert numbers.shape[0] == w.size  # one "M x y L x y" per point
+        assert np.array_equal(numbers[:, :2], numbers[:, 2:])  # zero length: a round dot
+        x = numbers[:, 0]
+        # log-spaced frequencies land evenly spaced across the axis
+        assert np.allclose(np.diff(x), np.diff(x).mean(), rtol=1e-3, atol=1e-4)
+    assert "identified (simulated sweeps)" in svg

@@ -135,15 +135,8 @@ def bode_svg(result: BandwidthResult, title: str, identified=None) -> str:
             phase = phase - 360.0 * np.round(
                 (phase[0] - np.interp(wi[0], w, result.phase_deg)) / 360
             )
-            ax_gain.semilogx(
-                wi,
-                identified.gain_db,
-                ".",
-                color="C1",
-                ms=2.5,
-                label="identified (simulated sweeps)",
-            )
-            ax_phase.semilogx(wi, phase, ".", color="C1", ms=2.5)
+            _points(ax_gain, wi, identified.gain_db, "C1", label="identified (simulated sweeps)")
+            _points(ax_phase, wi, phase, "C1")
             ax_coh.semilogx(wi, identified.coherence, color="C1")
             ax_coh.axhline(0.6, color="0.3", ls="--", lw=0.8)
             ax_coh.set_ylim(0.0, 1.05)
@@ -160,6 +153,26 @@ def bode_svg(result: BandwidthResult, title: str, identified=None) -> str:
         ax_phase.set_ylabel("phase [deg]")
         ax_gain.set_title(title)
         return _svg(fig)
+
+
+#: Diameter of a data point [pt]: matplotlib's ``"."`` marker at ``ms=2.5`` with its edge.
+_POINT_PT = 2.25
+_STROKE_CODES = np.array([Path.MOVETO, Path.LINETO], dtype=Path.code_type)
+
+
+def _points(ax, x, y, color: str, *, label: str | None = None) -> None:
+    """Data points ``(x, y)`` as small dots in ONE path: a zero-length stroke per point with
+    round caps, so a dot of :data:`_POINT_PT` in any axis scale; a ``"."`` marker would be
+    one SVG element per point. ``label``: the legend entry (drawn as a ``"."`` marker)."""
+    xy = np.column_stack([np.asarray(x, dtype=float), np.asarray(y, dtype=float)])
+    xy = xy[np.isfinite(xy).all(axis=1)]
+    path = Path(np.repeat(xy, 2, axis=0), np.tile(_STROKE_CODES, xy.shape[0]))
+    path.should_simplify = False  # simplification would drop the zero-length strokes
+    # zorder of a line: drawn in the order added, over or under the curves as markers were
+    style = {"facecolor": "none", "edgecolor": color, "lw": _POINT_PT, "capstyle": "round"}
+    ax.add_patch(PathPatch(path, zorder=2, **style))
+    if label is not None:
+        ax.plot([], [], ".", color=color, ms=2.5, label=label)
 
 
 def mark_bandwidth(ax_gain, ax_phase, result: BandwidthResult) -> None:
@@ -273,20 +286,13 @@ def fidelity_svg(result: dict) -> str:
             fig = Figure(figsize=(6.4, 4.2))
             ax_gain, ax_phase = fig.subplots(2, 1, sharex=True)
             w = curves["omega_rad_s"]
-            ax_gain.semilogx(
-                w,
-                curves["reference_gain_db"],
-                ".",
-                ms=2.5,
-                color="C0",
-                label="reference (identified)",
-            )
+            _points(ax_gain, w, curves["reference_gain_db"], "C0", label="reference (identified)")
             ax_gain.semilogx(
                 *decimate(ax_gain, w, curves["model_gain_db"], log_x=True),
                 color="C3",
                 label="model",
             )
-            ax_phase.semilogx(w, curves["reference_phase_deg"], ".", ms=2.5, color="C0")
+            _points(ax_phase, w, curves["reference_phase_deg"], "C0")
             ax_phase.semilogx(
                 *decimate(ax_phase, w, curves["model_phase_deg"], log_x=True), color="C3"
             )

@@ -195,6 +195,11 @@ def _results_document(results: AssessmentResults, mhqrm=None) -> dict:
     return document
 
 
+def _results_json(document: dict) -> bytes:
+    """The ``results.json`` bytes of a results document (indented, no NaN)."""
+    return (json.dumps(document, indent=2, allow_nan=False) + "\n").encode("utf-8")
+
+
 def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None = None) -> str:
     """The self-contained HTML report (inline SVG figures).
 
@@ -252,7 +257,7 @@ def render_outputs(results: AssessmentResults, mhqrm=None) -> dict[str, bytes]:
         When the PDF cannot be rendered.
     """
     document = _results_document(results, mhqrm)
-    results_json = (json.dumps(document, indent=2, allow_nan=False) + "\n").encode("utf-8")
+    results_json = _results_json(document)
     html = render_html(results, document=document)
     files = {
         "results.json": results_json,
