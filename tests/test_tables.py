@@ -60,3 +60,22 @@ def test_stacked_surface_loads_equal_a_surface_by_surface_sum(n_samples):
     assert len(parts) > 1
     np.testing.assert_allclose(force, sum(f for f, _ in parts), rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(moment, sum(m for _, m in parts), rtol=1e-12, atol=1e-9)
+
+
+def test_a_table_read_again_is_the_file_as_it_is_now(tmp_path):
+    """read_csv_table parses a file once per version: a copy each time (changing one changes
+    nothing else), and a rewritten file is read again."""
+    import os
+
+    from hqcert.model.files import read_csv_table
+
+    path = tmp_path / "t.csv"
+    path.write_text("x,y\n1,2\n3,4\n")
+    first = read_csv_table(path)
+    first.loc[0, "x"] = 99.0
+    again = read_csv_table(path)
+    assert again["x"].tolist() == [1.0, 3.0]
+    path.write_text("x,y\n5,6\n")
+    stat = path.stat()
+    os.utime(path, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1))
+    assert read_csv_table(path)["x"].tolist() == [5.0]

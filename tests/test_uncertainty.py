@@ -305,3 +305,31 @@ def test_unphysical_sampled_inertia_is_refused(aircraft):
         sampled_closed_loop(aircraft, point, ("mass.inertia.izz_kg_m2",), np.array([[5.0]]))
     with pytest.raises(InputError, match="cannot vary"):
         sampled_closed_loop(aircraft, point, ("mass.mass_kg",), np.array([[7.0]]))
+
+
+def test_response_curve_node_at_the_nominal_is_not_retrimmed(aircraft, monkeypatch):
+    """A response curve re-trims each node but the nominal one (whose change is zero by
+    definition): one trim for the nominal model, one per other node, two for the spline check."""
+    import hqcert.uncertainty.parametric as parametric
+    from hqcert.dynamics.trim import TrimCondition
+
+    spec = ParameterSpec.model_validate(
+        {"path": "mass.inertia.ixx_kg_m2", "distribution": "uniform", "low": 0.8, "high": 0.9}
+    )
+    (parameter,) = expand(aircraft, spec.path)
+    distribution = spec.frozen(parameter.nominal)
+    nodes = parametric._nodes(parameter, distribution)
+    assert parameter.nominal in nodes
+    calls = []
+    real_trim = parametric.trim
+
+    def counted(changed, condition):
+        calls.append(changed)
+        return real_trim(changed, condition)
+
+    monkeypatch.setattr(parametric, "trim", counted)
+    model = parametric.from_aircraft(aircraft, TrimCondition(), [parameter], [distribution])
+    assert len(calls) == 1 + (nodes.size - 1) + len(parametric.CHECK_QUANTILES)
+    at = int(np.flatnonzero(nodes == parameter.nominal)[0])
+    for name in parametric.MATRICES:
+        assert not model.curves[0][1][name][at].any()

@@ -5,6 +5,7 @@ Files are opened and parsed by :mod:`hqcert.reading` (the safe input layer).
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -83,12 +84,24 @@ def read_csv_table(
         Columns kept as text (e.g. names); every other column must be numeric.
     """
     input_file(path, "table file")
+    stat = Path(path).stat()
+    version = (stat.st_ino, stat.st_mtime_ns, stat.st_ctime_ns, stat.st_size)
+    return _parsed_table(Path(path), version, tuple(columns or ()), tuple(text_columns)).copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed_table(
+    path: Path, version: tuple, columns: tuple[str, ...], text_columns: tuple[str, ...]
+) -> pd.DataFrame:
+    """:func:`read_csv_table` of one version of a file (``version``: its inode, modification
+    and change times and size): a table read again, e.g. by every re-trimmed copy of an
+    aircraft, is parsed once. Callers get a copy."""
     try:
         frame = pd.read_csv(path, comment="#", skipinitialspace=True)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise InputError(f"malformed CSV: {str(exc).splitlines()[0]}", file=path) from None
     frame.columns = [str(c).strip() for c in frame.columns]
-    missing = [c for c in (columns or []) if c not in frame.columns]
+    missing = [c for c in columns if c not in frame.columns]
     if missing:
         raise InputError(f"missing columns {missing}; found {list(frame.columns)}", file=path)
     for column in frame.columns:

@@ -247,7 +247,9 @@ def _curve(aircraft, condition, parameter, distribution, nominal):
     nodes = _nodes(parameter, distribution)
     changes = {name: [] for name in MATRICES}
     for value in nodes:
-        exact = _exact(aircraft, condition, {parameter.id: value}, nominal)
+        # the node at the nominal value is the nominal model: no re-trim
+        moved = {} if value == parameter.nominal else {parameter.id: value}
+        exact = _exact(aircraft, condition, moved, nominal)
         for name in MATRICES:
             changes[name].append(exact[name])
     return nodes, {name: np.array(v) for name, v in changes.items()}
