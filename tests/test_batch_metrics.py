@@ -17,7 +17,7 @@ from hqcert.metrics._channel_plan import channel_plan
 from hqcert.metrics._channels import Structure
 from hqcert.metrics.analytic import heave_from_linear
 from hqcert.metrics.bandwidth import bandwidth
-from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics
+from hqcert.metrics.batch import BatchMetrics, batch_analytic_metrics, batch_responses
 from hqcert.metrics.modes import modes
 from hqcert.model.linear import InternalDelay, LinearModel, Signal
 from hqcert.model.linear_batch import LinearModelBatch
@@ -488,3 +488,17 @@ def test_linear_model_batch_round_trip_and_validation(aircraft):
         batch_analytic_metrics(batch, {"heave": "rate"})
     with pytest.raises(InputError, match="response type"):
         batch_analytic_metrics(batch, {"pitch": "fast"})
+
+
+def test_batch_responses_equal_each_models_own_response(hover):
+    """The batch's channel-model responses against each sample's own exact-delay response
+    (LinearModel.siso_response: the plant solved at every frequency, a second method)."""
+    batch = hover[0]
+    omega = np.geomspace(0.3, 60.0, 40)
+    responses = batch_responses(batch, omega)
+    assert set(responses) == set(ATTITUDE_AXES)
+    for axis, (output, pilot) in ATTITUDE_AXES.items():
+        assert responses[axis].shape == (batch.n_samples, omega.size)
+        for i in range(0, batch.n_samples, 3):
+            own = batch.model(i).siso_response(output, pilot)(omega)
+            np.testing.assert_allclose(responses[axis][i], own, rtol=1e-9, err_msg=axis)

@@ -42,8 +42,10 @@ from hqcert.criteria.similarity import AS_FULL_SIZE, load_similarity
 from hqcert.errors import InputError
 from hqcert.fidelity.frequency import muad_check
 from hqcert.levels import LEVEL_UNDEFINED
+from hqcert.metrics.batch import batch_responses
 from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.files import validation_error_to_input_error
+from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.statistics import level_probabilities, rank_correlations, summary
 from hqcert.uncertainty import montecarlo
 from hqcert.uncertainty.nonlinear import nonlinear_path
@@ -437,19 +439,18 @@ def muad_envelopes(parametric, design, n_samples: int = MUAD_SAMPLES) -> dict:
     """Per attitude axis, the envelope of the sampled responses against the nominal, judged by
     the MUAD boundaries (provisional): the credibility of the uncertain model per axis.
 
-    The first ``n_samples`` samples' exact responses (a report figure, evaluated per sample)
-    over 0.5–30 rad/s; ``fraction_inside`` is the fraction of samples whose mismatch with the
-    nominal lies inside every MUAD boundary at every frequency.
+    The first ``n_samples`` samples' exact responses (a report figure; the batch's channel
+    model, :func:`hqcert.metrics.batch.batch_responses`) over 0.5–30 rad/s;
+    ``fraction_inside`` is the fraction of samples whose mismatch with the nominal lies inside
+    every MUAD boundary at every frequency.
     """
     omega = MUAD_GRID_RAD_S
     batch = parametric.batch(design.rows(0, n_samples))
+    sampled = batch_responses(batch, omega)
+    nominal = batch_responses(LinearModelBatch.from_model(parametric.nominal, 1), omega)
     out = {}
-    for axis, (output, pilot) in ATTITUDE_AXES.items():
-        nominal = parametric.nominal.siso_response(output, pilot)(omega)
-        checks = [
-            muad_check(omega, batch.model(i).siso_response(output, pilot)(omega) / nominal)
-            for i in range(batch.n_samples)
-        ]
+    for axis in ATTITUDE_AXES:
+        checks = [muad_check(omega, h / nominal[axis][0]) for h in sampled[axis]]
         gains = np.array([c.gain_db for c in checks])
         phases = np.array([c.phase_deg for c in checks])
         first = checks[0]

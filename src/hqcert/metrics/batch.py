@@ -273,6 +273,43 @@ def batch_analytic_metrics(
     )
 
 
+@one_blas_thread
+def batch_responses(batch: LinearModelBatch, omega_rad_s) -> dict[str, np.ndarray]:
+    """Exact-delay frequency responses of every attitude axis of every sample of a batch.
+
+    The channel model :func:`batch_analytic_metrics` builds (every attitude axis the model has)
+    evaluated at ``omega_rad_s``: the responses whose phase and gain the bandwidths are found on.
+
+    Parameters
+    ----------
+    batch : LinearModelBatch
+    omega_rad_s : array_like of float, shape (q,)
+        Frequencies [rad/s].
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Per attitude axis of the model, the responses ``H(jω)``, shape ``(n_samples, q)``.
+    """
+    omega = np.asarray(omega_rad_s, dtype=float)
+    structure = Structure.of(batch)
+    axes = attitude_axes(batch.nominal, {})
+    plan = channel_plan(batch.nominal, structure, [(row, col) for _, row, col, _ in axes])
+    responses = AttitudeResponses(
+        batch.A,
+        batch.B,
+        batch.C,
+        batch.D,
+        batch.input_delay_s,
+        batch.internal_delay_s,
+        structure,
+        plan.pairs,
+        model=plan.model(batch.A, batch.B, batch.C, batch.D, structure),
+    )
+    values = responses.on_grid(omega, GRID_CHUNK)
+    return {axis: values[a] for a, (axis, *_) in enumerate(axes)}
+
+
 @dataclass(frozen=True, eq=False)
 class ModelEvidence:
     """The batch engine's modes and heave fit of one linear model (a batch of one).
