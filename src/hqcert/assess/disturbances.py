@@ -148,7 +148,8 @@ def _turbulence_statistics(sim, data, levels, records: int, duration_s: float) -
 
 
 def transient_values(aircraft, case, trim_condition) -> tuple[dict, dict]:
-    """The sudden-failure transient: (criterion values, detail).
+    """The sudden-failure transient from the nominal trim (``trim_condition``: a trim result,
+    or the condition to trim at): (criterion values, detail).
 
     A departure gives an infinite attitude change; a transient that cannot be flown gives an
     undefined value with the reason in the detail.

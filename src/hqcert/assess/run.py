@@ -288,7 +288,8 @@ def run_assessment(
         checks.append(_run_check(check, evidence[check.condition], library))
         if plan.uncertainty is None:
             log.result(checks[-1])
-    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log)
+    trims = {name: e.trim for name, e in evidence.items()}
+    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log, trims)
     uncertainty = None
     if plan.uncertainty is not None:
         uncertainty = run_uncertainty(plan, aircraft, evidence, library, options)
@@ -383,10 +384,16 @@ def _with_origin(check: CheckResult, library, files: dict[Path, InputFile]) -> C
 
 
 def run_failures(
-    plan: Plan, plan_path: Path, aircraft: Aircraft, library, log: RunLog | None = None
+    plan: Plan,
+    plan_path: Path,
+    aircraft: Aircraft,
+    library,
+    log: RunLog | None = None,
+    trims: dict | None = None,
 ) -> tuple:
     """The checks of every failure case, re-run on the failed aircraft, and its transients
-    (``log`` says each case and each result as it is decided).
+    (``log`` says each case and each result as it is decided; ``trims``: the nominal trim
+    results by condition name, which the sudden failures fly from, default trimmed here).
 
     A failed aircraft that cannot be trimmed at a condition gives its checks there no Level,
     with the trim error as the reason (the cells they feed are then not assessed).
@@ -445,13 +452,15 @@ def run_failures(
             log.result(out[-1])
         if spec.transient is not None:
             log.stage(f"fly the sudden failure {case.id} from trim at {spec.transient.condition}")
-            out.append(_transient_check(spec, case, aircraft, conditions, library, similarity))
+            condition = conditions[spec.transient.condition]
+            start = (trims or {}).get(condition.name) or condition.trim_condition()
+            out.append(_transient_check(spec, case, aircraft, start, library, similarity))
             log.result(out[-1])
     rows = {s.case: mhqrm_failure_condition(cases[s.case]) for s in plan.failures.cases}
     return tuple(out), rows
 
 
-def _transient_check(spec, case, aircraft, conditions, library, similarity) -> CheckResult:
+def _transient_check(spec, case, aircraft, start, library, similarity) -> CheckResult:
     transient = spec.transient
     check = TransientCheck(
         id=f"transient@{case.id}",
@@ -461,7 +470,7 @@ def _transient_check(spec, case, aircraft, conditions, library, similarity) -> C
         gate=transient.gate,
     )
     criterion = library.get(check.criterion)
-    flown = _FlownTransient(aircraft, case, conditions[transient.condition].trim_condition())
+    flown = _FlownTransient(aircraft, case, start)
     measured = kind_of(check).measure(check, flown, _judge(criterion, similarity), criterion)
     result = _verdict(check, criterion, measured, similarity)
     return dataclasses.replace(result, failure=case.id)
@@ -469,14 +478,15 @@ def _transient_check(spec, case, aircraft, conditions, library, similarity) -> C
 
 @dataclasses.dataclass(frozen=True)
 class _FlownTransient:
-    """The evidence of a failure transient: the sudden failure flown from the nominal trim."""
+    """The evidence of a failure transient: the sudden failure flown from the nominal trim
+    (``start``: the trim result, or the condition to trim at)."""
 
     aircraft: Aircraft
     case: object
-    trim_condition: object
+    start: object
 
     def transient(self) -> tuple[dict, dict]:
-        return transient_values(self.aircraft, self.case, self.trim_condition)
+        return transient_values(self.aircraft, self.case, self.start)
 
 
 def _judge(criterion: Criterion, similarity: Similarity):
