@@ -171,10 +171,9 @@ class ConditionEvidence:
         """The result of every manoeuvre of :meth:`flight_plan`, flown as one batch."""
         plan = self.flight_plan()
         records = sum(m.n_records for m in plan.values())
-        self.log.stage(
-            f"fly {records} records in one batch at {self.where}: "
-            + "; ".join(m.label for m in plan.values())
-        )
+        what = "; ".join(m.label for m in plan.values())
+        records_text = "1 record" if records == 1 else f"{records} records in one batch"
+        self.log.stage(f"fly {records_text} at {self.where}: {what}")
         results = manoeuvres.fly(self.aircraft, self.trim, list(plan.values()))
         return dict(zip(plan, results, strict=True))
 
