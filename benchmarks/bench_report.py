@@ -8,16 +8,18 @@ with ``--samples`` Monte Carlo samples (default: the plan's), or read from ``--r
 Previous way, rebuilt here from the current code: every figure's SVG as matplotlib writes it
 (every artist and tick in a group of its own, the metadata block, mathtext switched off by a
 walk over every artist of the figure), no decimation of long curves, data points as ``"."``
-markers (one SVG element each), and the PDF printed from the HTML with the figures inline
-(WeasyPrint styles every figure element as HTML).
+markers (one SVG element each), the figures drawn one after the other in this process, and the
+PDF printed from the HTML with the figures inline (WeasyPrint styles every figure element as
+HTML).
 
-Current way: :func:`hqcert.report.write.render_html` and :func:`hqcert.report.pdf.render_pdf`.
+Current way: :func:`hqcert.report.write.render_html` (figures drawn in a process pool over the
+CPUs, :mod:`hqcert.report.drawing`) and :func:`hqcert.report.pdf.render_pdf`.
 
-Prints per way the figures' SVG elements and the CPU time of this process (``time.process_time``:
-on a shared machine the wall time also counts the other processes) of ``render_html`` (figures
-and template) and of ``render_pdf``, best of ``--repeat`` runs each, interleaved, and the ratios;
-then the whole report stage (:func:`hqcert.report.write.render_outputs`: JSON, JUnit, PDF, HTML,
-CSV) in CPU and wall time.
+Prints per way the figures' SVG elements and the wall time of ``render_html`` (figures and
+template) and of ``render_pdf``, best of ``--repeat`` runs each, interleaved, and the ratios;
+the CPU time of this process too (``time.process_time``: on a shared machine the wall time also
+counts the other processes, but the CPU time leaves out the figure workers); then the whole
+report stage (:func:`hqcert.report.write.render_outputs`: JSON, JUnit, PDF, HTML, CSV).
 
 Run: ``python benchmarks/bench_report.py [--samples N] [--results FILE] [--repeat N]``.
 """
@@ -98,10 +100,10 @@ def _elements(html: str) -> int:
 
 
 def _time(function, *args, **kwargs):
-    """CPU seconds of this process spent in ``function(*args, **kwargs)``, and its value."""
-    start = time.process_time()
+    """Wall and CPU seconds (this process) of ``function(*args, **kwargs)``, and its value."""
+    wall, cpu = time.perf_counter(), time.process_time()
     out = function(*args, **kwargs)
-    return time.process_time() - start, out
+    return (time.perf_counter() - wall, time.process_time() - cpu), out
 
 
 def main() -> None:
@@ -114,39 +116,37 @@ def main() -> None:
     results = _results(args.samples, args.results)
     document = write._results_document(results)
     results_json = write._results_json(document)
-    times = {"previous": {"html": [], "pdf": []}, "current": {"html": [], "pdf": []}}
+    times = {way: {"html": [], "pdf": []} for way in ("previous", "current")}
     elements = {}
     for _ in range(args.repeat):
         for way in ("previous", "current"):
             with previous_way() if way == "previous" else contextlib.nullcontext():
-                seconds, html = _time(write.render_html, results, document=document)
+                workers = 1 if way == "previous" else None
+                seconds, html = _time(
+                    write.render_html, results, document=document, workers=workers
+                )
                 times[way]["html"].append(seconds)
                 elements[way] = _elements(html)
                 seconds, _ = _time(pdf.render_pdf, html, results_json)
                 times[way]["pdf"].append(seconds)
-    best = {way: {k: min(v) for k, v in parts.items()} for way, parts in times.items()}
-    figures_count = len(_SVG.findall(html))
-    print(f"{figures_count} figures, best of {args.repeat} runs each, interleaved")
-    print("CPU seconds")
-    print(f"{'':10s} {'SVG elements':>13s} {'HTML [s]':>9s} {'PDF [s]':>8s} {'both [s]':>9s}")
-    for way in ("previous", "current"):
-        b = best[way]
-        print(
-            f"{way:10s} {elements[way]:13d} {b['html']:9.2f} {b['pdf']:8.2f} "
-            f"{b['html'] + b['pdf']:9.2f}"
-        )
-    ratio = {k: best["previous"][k] / best["current"][k] for k in ("html", "pdf")}
-    both = sum(best["previous"].values()) / sum(best["current"].values())
+    print(f"{len(_SVG.findall(html))} figures, best of {args.repeat} runs each, interleaved")
+    for k, clock in enumerate(("wall", "CPU")):
+        best = {w: {part: min(t[k] for t in v) for part, v in p.items()} for w, p in times.items()}
+        print(f"{clock} seconds")
+        print(f"{'':10s} {'SVG elements':>13s} {'HTML [s]':>9s} {'PDF [s]':>8s} {'both [s]':>9s}")
+        for way in ("previous", "current"):
+            b = best[way]
+            print(
+                f"{way:10s} {elements[way]:13d} {b['html']:9.2f} {b['pdf']:8.2f} "
+                f"{b['html'] + b['pdf']:9.2f}"
+            )
+        ratio = {part: best["previous"][part] / best["current"][part] for part in ("html", "pdf")}
+        both = sum(best["previous"].values()) / sum(best["current"].values())
+        print(f"{clock}: html_speedup {ratio['html']:.2f} pdf_speedup {ratio['pdf']:.2f} ", end="")
+        print(f"report_speedup {both:.2f}")
     print(f"elements_ratio {elements['previous'] / elements['current']:.2f}")
-    print(f"html_speedup {ratio['html']:.2f}")
-    print(f"pdf_speedup {ratio['pdf']:.2f}")
-    print(f"report_speedup {both:.2f}")
-    wall = time.perf_counter()
-    seconds, files = _time(write.render_outputs, results)
-    wall = time.perf_counter() - wall
-    print(
-        f"report stage (render_outputs, {len(files)} files): {seconds:.2f} s CPU, {wall:.2f} s wall"
-    )
+    (wall, cpu), files = _time(write.render_outputs, results)
+    print(f"report stage (render_outputs, {len(files)} files): {wall:.2f} s wall, {cpu:.2f} s CPU")
 
 
 if __name__ == "__main__":

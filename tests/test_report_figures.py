@@ -15,8 +15,11 @@ from matplotlib.figure import Figure
 
 from hqcert.metrics.bandwidth import bandwidth
 from hqcert.report.decimate import decimate_indices
+from hqcert.report.drawing import figure_workers
 from hqcert.report.figures import _RC, bode_svg, histogram_svg, unwrap_plain_groups
 from hqcert.report.pdf import figures_as_images
+from hqcert.report.write import render_html
+from report_results import monte_carlo_results
 
 SVG = "{http://www.w3.org/2000/svg}"
 
@@ -204,3 +207,12 @@ def test_identified_points_are_one_path_of_dots_at_the_data():
         # log-spaced frequencies land evenly spaced across the axis
         assert np.allclose(np.diff(x), np.diff(x).mean(), rtol=1e-3, atol=1e-4)
     assert "identified (simulated sweeps)" in svg
+
+
+def test_the_report_is_the_same_text_drawn_in_worker_processes_or_here(monkeypatch):
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1700000000")
+    results = monte_carlo_results()
+    serial = render_html(results, workers=1)
+    assert figure_workers(40, 2) == 2 and figure_workers(3) == 1
+    assert render_html(results, workers=2) == serial
+    assert serial.count("<svg") >= 8

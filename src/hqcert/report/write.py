@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from functools import partial
 from pathlib import Path
 
 import jinja2
@@ -23,6 +24,7 @@ from hqcert.assess.results import AssessmentResults, CheckResult
 from hqcert.atomic import all_or_nothing, write_bytes_atomic
 from hqcert.formatting import format_number, format_quantity, negligible, unit_of
 from hqcert.report.corridor_figures import corridor_svg
+from hqcert.report.drawing import draw_all
 from hqcert.report.figures import (
     bode_svg,
     chart_svg,
@@ -103,11 +105,13 @@ def _cloud_levels(levels, cloud):
 
 
 def _check_figures(check: CheckResult) -> dict:
-    """The figures of one check: Bode plot, HQ chart (with the Monte Carlo cloud when the check
-    has samples), and for a Monte Carlo the histograms (threshold criteria) and the sensitivity."""
+    """The figures of one check, as deferred calls (:func:`hqcert.report.drawing.draw_all`):
+    Bode plot, HQ chart (with the Monte Carlo cloud when the check has samples), and for a Monte
+    Carlo the histograms (threshold criteria) and the sensitivity."""
     figures = {"bode": None, "chart": None, "histograms": [], "sensitivity": None}
     if check.analytic is not None:
-        figures["bode"] = bode_svg(
+        figures["bode"] = partial(
+            bode_svg,
             check.analytic,
             f"{check.axis} attitude / pilot input, {check.condition}"
             + (" (as computed, model scale)" if check.similarity else ""),
@@ -124,7 +128,8 @@ def _check_figures(check: CheckResult) -> dict:
             if x.shape == y.shape:
                 cloud = np.column_stack([x, y])
         scale = " at full scale" if check.similarity else ""
-        figures["chart"] = chart_svg(
+        figures["chart"] = partial(
+            chart_svg,
             [(label, np.asarray(v)) for label, v in chart["boundaries"].items()],
             check.points,
             x_label=_AXIS_LABELS.get(chart["x"], chart["x"]) + scale,
@@ -143,7 +148,8 @@ def _check_figures(check: CheckResult) -> dict:
             judged = check.values_full_scale or check.values  # the samples are judged values
             nominal = judged.get(quantity) if isinstance(judged, dict) else None
             figures["histograms"].append(
-                histogram_svg(
+                partial(
+                    histogram_svg,
                     quantity,
                     np.asarray(values, dtype=float),
                     unit_of(quantity),
@@ -154,12 +160,15 @@ def _check_figures(check: CheckResult) -> dict:
             )
     drivers = (check.probability or {}).get("drivers_spearman") or []
     if drivers:
-        figures["sensitivity"] = sensitivity_svg(drivers, f"{check.id}: parameters driving it")
+        figures["sensitivity"] = partial(
+            sensitivity_svg, drivers, f"{check.id}: parameters driving it"
+        )
     return figures
 
 
 def _monte_carlo_figures(results: AssessmentResults, document: dict) -> dict | None:
-    """The study's figures: Level-probability bars and MUAD envelopes (None without a study)."""
+    """The study's figures, deferred: Level-probability bars and MUAD envelopes (None without a
+    study)."""
     study = document.get("uncertainty")
     if results.uncertainty is None or study is None:
         return None
@@ -176,10 +185,13 @@ def _monte_carlo_figures(results: AssessmentResults, document: dict) -> dict | N
                     "condition": condition,
                     "axis": axis,
                     "fraction_inside": envelope.get("fraction_inside"),
-                    "svg": muad_envelope_svg(envelope, f"{axis}, {condition}: MUAD mismatch"),
+                    "svg": partial(
+                        muad_envelope_svg, envelope, f"{axis}, {condition}: MUAD mismatch"
+                    ),
                 }
             )
-    return {"levels": level_probability_svg(rows) if rows else None, "envelopes": envelopes}
+    levels = partial(level_probability_svg, rows) if rows else None
+    return {"levels": levels, "envelopes": envelopes}
 
 
 OUTPUT_FILES = ("results.json", "junit.xml", "report.pdf", "index.html")
@@ -200,7 +212,13 @@ def _results_json(document: dict) -> bytes:
     return (json.dumps(document, indent=2, allow_nan=False) + "\n").encode("utf-8")
 
 
-def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None = None) -> str:
+def render_html(
+    results: AssessmentResults,
+    mhqrm=None,
+    *,
+    document: dict | None = None,
+    workers: int | None = None,
+) -> str:
     """The self-contained HTML report (inline SVG figures).
 
     Parameters
@@ -213,6 +231,9 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
         only when present.
     document : dict, optional
         The ``results.json`` document when already built (default: from ``results``).
+    workers : int, optional
+        Processes drawing the figures (:func:`hqcert.report.drawing.draw_all`; 1: in this
+        process); default the CPUs this process may use. The report is the same text either way.
     """
     env = jinja2.Environment(
         loader=jinja2.FileSystemLoader(_TEMPLATES),
@@ -221,18 +242,27 @@ def render_html(results: AssessmentResults, mhqrm=None, *, document: dict | None
         keep_trailing_newline=True,
     )
     data = document if document is not None else _results_document(results, mhqrm)
-    figures = {check.id: _check_figures(check) for check in results.checks}
-    fidelity_figures = {f.id: fidelity_svg(f.to_dict()) for f in results.fidelity}
+    drawn = draw_all(
+        {
+            "figures": {check.id: _check_figures(check) for check in results.checks},
+            "fidelity": {f.id: partial(fidelity_svg, f.to_dict()) for f in results.fidelity},
+            "corridor": None
+            if results.corridor is None
+            else partial(corridor_svg, results.corridor),
+            "mc": _monte_carlo_figures(results, data),
+        },
+        workers,
+    )
     env.filters["breakable"] = _breakable
     template = env.get_template("report.html.j2")
     moment = source_date()
     return template.render(
         r=data,
         mhqrm=data.get("mhqrm"),
-        figures=figures,
-        fidelity_figures=fidelity_figures,
-        corridor_figure=None if results.corridor is None else corridor_svg(results.corridor),
-        mc=_monte_carlo_figures(results, data),
+        figures=drawn["figures"],
+        fidelity_figures=drawn["fidelity"],
+        corridor_figure=drawn["corridor"],
+        mc=drawn["mc"],
         fmt=_fmt,
         value_text=format_quantity,
         pci=_pci,
