@@ -89,3 +89,20 @@ def test_manoeuvres_flown_in_one_batch_give_what_each_gives_flown_alone(referenc
         else:
             assert repr(result) == repr(alone), flight.label
     assert together[3][0, -1, 1] > 0.005  # the gust is really flown (sideways drift)
+
+
+def test_a_diverging_record_is_named_by_its_manoeuvre(reference_aircraft, hover):
+    """The integrator names the diverging sample of the batch; the error says which
+    manoeuvre flew which samples."""
+    from hqcert.errors import AnalysisError
+
+    point, _ = hover
+    t = np.arange(0.0, 0.05, manoeuvres.STEP_S)
+    calm = manoeuvres.Manoeuvre("calm", t, np.zeros((2, t.size, 5)), lambda sim: None)
+    faulty = np.zeros((1, t.size, 5))
+    faulty[0, 3:, 3] = 1e308  # a collective command that overflows the state
+    overflow = manoeuvres.Manoeuvre("overflow", t, faulty, lambda sim: None)
+    with pytest.raises(
+        AnalysisError, match=r"in 1 sample\(s\): 2;.*calm \(samples 0-1\), overflow"
+    ):
+        manoeuvres.fly(reference_aircraft, point, [calm, overflow])

@@ -23,7 +23,7 @@ from hqcert.dynamics.simulate import Simulation, simulate
 from hqcert.dynamics.trim import TrimResult
 from hqcert.dynamics.vehicle import STATE_INDEX, climb_rate_m_s
 from hqcert.dynamics.wind import SampledWind
-from hqcert.errors import InputError
+from hqcert.errors import AnalysisError, InputError
 from hqcert.ftm.signals import design_sweep, pulse, step
 from hqcert.metrics.bandwidth import BandwidthResult
 from hqcert.metrics.identification import (
@@ -106,9 +106,16 @@ def fly(aircraft: Aircraft, result: TrimResult, manoeuvres: Sequence[Manoeuvre])
     for group in _grid_groups(manoeuvres):
         members = [manoeuvres[i] for i in group]
         t, pilot, n_steps, wind, rows = _stacked(members)
-        sim = simulate(
-            aircraft, result, t, pilot, n_samples=pilot.shape[0], wind=wind, n_steps=n_steps
-        )
+        try:
+            sim = simulate(
+                aircraft, result, t, pilot, n_samples=pilot.shape[0], wind=wind, n_steps=n_steps
+            )
+        except AnalysisError as exc:
+            flown = ", ".join(
+                f"{m.label} (samples {r.start}-{r.stop - 1})"
+                for m, r in zip(members, rows, strict=True)
+            )
+            raise AnalysisError(f"{exc}; the batch flew {flown}") from None
         for i, m, r in zip(group, members, rows, strict=True):
             out[i] = m.measure(_records(sim, r, m.t_s.size))
     return out
