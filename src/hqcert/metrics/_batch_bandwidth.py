@@ -17,6 +17,7 @@ import numpy as np
 
 from hqcert.errors import InputError
 from hqcert.metrics import _batch_reasons as R
+from hqcert.metrics._channel_plan import channel_plan
 from hqcert.metrics._channels import (
     ChannelModel,
     LoopAlgebra,
@@ -80,6 +81,26 @@ class AttitudeResponses:
         self.loop = LoopAlgebra(self.model.index, structure, pairs)
         self.tau = np.asarray(internal_delay_s, dtype=float)
         self.tau_in = np.asarray(input_delay_s, dtype=float)[:, [c for _, c in pairs]]
+
+    @classmethod
+    def of_batch(cls, batch, pairs) -> AttitudeResponses:
+        """The responses of the channels ``pairs`` of a
+        :class:`~hqcert.model.linear_batch.LinearModelBatch`, from the channel model of its
+        channel plan (:func:`hqcert.metrics._channel_plan.channel_plan`)."""
+        structure = Structure.of(batch)
+        plan = channel_plan(batch.nominal, structure, pairs)
+        A, B, C, D = batch.A, batch.B, batch.C, batch.D
+        return cls(
+            A,
+            B,
+            C,
+            D,
+            batch.input_delay_s,
+            batch.internal_delay_s,
+            structure,
+            plan.pairs,
+            model=plan.model(A, B, C, D, structure),
+        )
 
     @property
     def n_samples(self) -> int:

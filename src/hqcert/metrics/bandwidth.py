@@ -45,8 +45,7 @@ from hqcert.metrics._batch_bandwidth import (
     OneResponse,
     batch_bandwidth,
 )
-from hqcert.metrics._channel_plan import attitude_axes, channel_plan
-from hqcert.metrics._channels import Structure
+from hqcert.metrics._channel_plan import attitude_axes
 from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.linear import ChannelResponse
 from hqcert.model.linear_batch import LinearModelBatch
@@ -294,26 +293,12 @@ def _responses(response, delay_s: float, integrate: bool):
     integration).
     """
     if isinstance(response, ChannelResponse) and not delay_s and not integrate:
-        batch = LinearModelBatch.from_model(response.model, 1)
-        structure = Structure.of(batch)
         pair = (response.i_out, response.i_in)
         pairs = [(row, col) for _, row, col, _ in attitude_axes(response.model, {})]
         if pair not in pairs:
             pairs = [pair]
-        plan = channel_plan(response.model, structure, pairs)
-        model = plan.model(batch.A, batch.B, batch.C, batch.D, structure)
-        responses = AttitudeResponses(
-            batch.A,
-            batch.B,
-            batch.C,
-            batch.D,
-            batch.input_delay_s,
-            batch.internal_delay_s,
-            structure,
-            pairs,
-            model=model,
-        )
-        return responses, pairs.index(pair)
+        batch = LinearModelBatch.from_model(response.model, 1)
+        return AttitudeResponses.of_batch(batch, pairs), pairs.index(pair)
     return OneResponse(_attitude_response(response, delay_s, integrate)), 0
 
 

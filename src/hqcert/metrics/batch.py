@@ -292,20 +292,8 @@ def batch_responses(batch: LinearModelBatch, omega_rad_s) -> dict[str, np.ndarra
         Per attitude axis of the model, the responses ``H(jω)``, shape ``(n_samples, q)``.
     """
     omega = np.asarray(omega_rad_s, dtype=float)
-    structure = Structure.of(batch)
     axes = attitude_axes(batch.nominal, {})
-    plan = channel_plan(batch.nominal, structure, [(row, col) for _, row, col, _ in axes])
-    responses = AttitudeResponses(
-        batch.A,
-        batch.B,
-        batch.C,
-        batch.D,
-        batch.input_delay_s,
-        batch.internal_delay_s,
-        structure,
-        plan.pairs,
-        model=plan.model(batch.A, batch.B, batch.C, batch.D, structure),
-    )
+    responses = AttitudeResponses.of_batch(batch, [(row, col) for _, row, col, _ in axes])
     values = responses.on_grid(omega, GRID_CHUNK)
     return {axis: values[a] for a, (axis, *_) in enumerate(axes)}
 
