@@ -382,22 +382,59 @@ def test_solve_ivp_failure_is_an_analysis_error():
         simulate_solve_ivp(Blowup(), np.ones((1, 1)), np.zeros((1, 0)), t, no_inputs(t))
 
 
-def test_records_of_different_lengths_in_one_batch_equal_each_flown_alone():
-    """A sample integrated for fewer steps than the grid holds: its states up to its last step
-    are those of the short grid alone (bit for bit), then held."""
+class DecayPerSample:
+    """x'(t) = -k x(t - τ) with one k per sample."""
+
+    n_states, n_inputs, n_delays = 1, 0, 1
+
+    def __init__(self, k, tau_s):
+        self.k, self.delays_s = np.asarray(k, dtype=float), np.array([tau_s])
+        self.sizes = []  # the batch size of every derivative call
+
+    def derivative(self, t, x, u, w):
+        self.sizes.append(x.shape[0])
+        return -self.k[:, None] * w
+
+    def delay_inputs(self, t, x, u, w):
+        return x
+
+
+class SplitDecay(DecayPerSample):
+    """:class:`DecayPerSample` with ``rows``: records that end leave the batch."""
+
+    def rows(self, index):
+        out = SplitDecay(self.k[index], self.delays_s[0])
+        out.sizes = self.sizes
+        return out
+
+
+@pytest.mark.parametrize("split", [False, True])
+def test_records_of_different_lengths_in_one_batch_equal_each_flown_alone(split):
+    """A sample integrated for fewer steps than the grid: its states up to its last step are
+    those of the short grid alone (bit for bit), then held; a system with ``rows`` lets the
+    finished samples leave the batch, one without keeps them in, held."""
     t = np.linspace(0.0, 2.0, 401)
-    omega = np.array([1.0, 2.0, 3.0])
-    x0 = np.column_stack([np.ones(3), np.zeros(3)])
-    steps = np.array([400, 150, 0])
-    batch = simulate_rk4(Oscillators(omega), x0, np.zeros((3, 0)), t, no_inputs(t), n_steps=steps)
+    k = np.array([1.0, 2.0, 3.0])
+    steps = np.array([400, 150, 37])
+    x0 = np.ones((3, 1))
+
+    def system(k):
+        return (SplitDecay if split else DecayPerSample)(k, 0.02)
+
+    batch_system = system(k)
+    batch = simulate_rk4(batch_system, x0, x0, t, no_inputs(t), n_steps=steps)
     for i, n in enumerate(steps):
-        short = t[: max(n, 1) + 1]
-        alone = simulate_rk4(
-            Oscillators(omega[i : i + 1]), x0[i : i + 1], np.zeros((1, 0)), short, no_inputs(short)
-        )
-        np.testing.assert_array_equal(batch.x[i, : n + 1], alone.x[0, : n + 1])
-        np.testing.assert_array_equal(batch.x[i, n:], np.broadcast_to(batch.x[i, n], (401 - n, 2)))
-    assert abs(batch.x[0, -1, 0] - np.cos(2.0)) < 1e-6  # the full record is really integrated
+        short = t[: n + 1]
+        alone = simulate_rk4(system(k[i : i + 1]), x0[:1], x0[:1], short, no_inputs(short))
+        np.testing.assert_array_equal(batch.x[i, : n + 1], alone.x[0])
+        np.testing.assert_array_equal(batch.w[i, : n + 1], alone.w[0])
+        np.testing.assert_array_equal(batch.x[i, n:, 0], batch.x[i, n, 0])
+    assert 0.1 < batch.x[0, -1, 0] < 0.2  # the full record is really integrated (~exp(-2))
+    if split:  # 3 samples for 37 steps, 2 up to step 150, then 1
+        sizes = np.array(batch_system.sizes[1:])  # after the shape check of the first call
+        assert np.count_nonzero(sizes == 3) == 4 * 37
+        assert np.count_nonzero(sizes == 2) == 4 * (150 - 37)
+        assert np.count_nonzero(sizes == 1) == 4 * (400 - 150)
 
 
 def test_held_samples_do_not_count_as_diverged():

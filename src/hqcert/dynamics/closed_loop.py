@@ -14,6 +14,7 @@ virtual commands through the computation delay. :class:`ClosedLoopVehicle` imple
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -121,6 +122,21 @@ class ClosedLoopVehicle:
         )
         self._sensed0 = trim.sensed
         self.wind = wind
+
+    def rows(self, index: np.ndarray) -> ClosedLoopVehicle | None:
+        """The closed loop of the samples ``index``: their parameters and their wind; None when
+        the wind cannot be split by sample (see :func:`~hqcert.dynamics.integrate.simulate_rk4`,
+        which lets records that end early leave the batch)."""
+        wind = self.wind
+        if wind is not None:
+            split = getattr(wind, "rows", None)
+            if split is None:
+                return None
+            wind = split(index)
+        out = copy.copy(self)
+        out.vehicle = self.vehicle.rows(index)
+        out.wind = wind
+        return out
 
     # --------------------------------------------------------------- signals
     def state_signals(self) -> list[tuple[str, str]]:

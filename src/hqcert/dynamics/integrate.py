@@ -181,42 +181,52 @@ def simulate_rk4(
         )
     n_s, n_t = problem.u.shape[:2]
     last_step = _step_counts(n_steps, n_s, n_t)
-    first_held = n_t if last_step is None else int(last_step.min())
     _check_system_outputs(system, problem.t_s[0], problem.x0, problem.u[:, 0], problem.z0)
     lines = _DelayLines(problem.z0, problem.delays_s / h, n_t, zero_delay_passes)
     x = np.empty((n_s, n_t, system.n_states))
     w_out = np.empty((n_s, n_t, system.n_delays))
     x[:, 0] = x_n = problem.x0
     w = problem.z0
-    f = system.derivative
+    batch = _Active(system, problem.u, last_step)
+    ends = set() if last_step is None else set(last_step.tolist())
     with np.errstate(over="ignore", invalid="ignore"):  # non-finite states raise AnalysisError
         for n in range(n_t - 1):
             t, t_mid, t_next = problem.t_s[n], problem.t_s[n] + 0.5 * h, problem.t_s[n] + h
-            u_n, u_next = problem.u[:, n], problem.u[:, n + 1]
+            sub, f, u, rows = batch.system, batch.system.derivative, batch.u, batch.rows
+            u_n, u_next = u[:, n], u[:, n + 1]
             u_mid = 0.5 * (u_n + u_next)
-            w = w_out[:, n] = lines.at_step(system, n, t, x_n, u_n, w)
+            w = w_out[rows, n] = lines.at_step(sub, n, t, x_n, u_n, w)
+            if n in ends and (keep := batch.drop_ended(n)) is not None:
+                ended = batch.dropped
+                x[ended, n + 1 :] = x[ended, n][:, None]  # held: not part of their records
+                w_out[ended, n + 1 :] = w_out[ended, n][:, None]
+                lines, x_n, w = lines.rows(keep), x_n[keep], w[keep]
+                sub, f, u, rows = batch.system, batch.system.derivative, batch.u, batch.rows
+                u_n, u_next, u_mid = u_n[keep], u_next[keep], u_mid[keep]
             k1 = f(t, x_n, u_n, w)
             x_stage = x_n + (0.5 * h) * k1
             w_mid = lines.delayed(n, 1)
-            w = lines.at_stage(system, t_mid, x_stage, u_mid, w_mid, w)
+            w = lines.at_stage(sub, t_mid, x_stage, u_mid, w_mid, w)
             k2 = f(t_mid, x_stage, u_mid, w)
             x_stage = x_n + (0.5 * h) * k2
-            w = lines.at_stage(system, t_mid, x_stage, u_mid, w_mid, w)
+            w = lines.at_stage(sub, t_mid, x_stage, u_mid, w_mid, w)
             k3 = f(t_mid, x_stage, u_mid, w)
             x_stage = x_n + h * k3
-            w = lines.at_stage(system, t_next, x_stage, u_next, lines.delayed(n, 2), w)
+            w = lines.at_stage(sub, t_next, x_stage, u_next, lines.delayed(n, 2), w)
             k4 = f(t_next, x_stage, u_next, w)
             x_next = x_n + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-            if n >= first_held:
-                x_next = np.where((n >= last_step)[:, None], x_n, x_next)
+            if n >= batch.first_held:
+                x_next = np.where((n >= batch.last_step)[:, None], x_n, x_next)
             diverged = ~np.isfinite(x_next).all(axis=1)
             if diverged.any():
                 raise AnalysisError(
                     f"state became non-finite at t = {problem.t_s[n + 1]:.6g} s "
-                    f"(step {n + 1} of {n_t - 1}) in {_samples(diverged)}"
+                    f"(step {n + 1} of {n_t - 1}) in {_samples(batch.in_batch(diverged))}"
                 )
-            x[:, n + 1] = x_n = x_next
-        w_out[:, -1] = lines.at_step(system, n_t - 1, problem.t_s[-1], x_n, problem.u[:, -1], w)
+            x[rows, n + 1] = x_n = x_next
+        w_out[batch.rows, -1] = lines.at_step(
+            batch.system, n_t - 1, problem.t_s[-1], x_n, batch.u[:, -1], w
+        )
     settings = IntegratorSettings("rk4", float(h), None, None, zero_delay_passes)
     return TimeHistory(problem.t_s, x, w_out, problem.u, settings)
 
@@ -328,6 +338,52 @@ def _solve_sample(system, problem: _Problem, i: int, method, rtol, atol, passes)
     return x, w.reshape(t_s.size, system.n_delays)
 
 
+class _Active:
+    """The samples of a batch still being integrated (records of different lengths).
+
+    When samples reach their last step, a system that defines ``rows(index)`` (the system of
+    some of its samples, or None when it cannot be split) is replaced by the system of the
+    others, so finished records cost nothing more; otherwise they stay in the batch, held at
+    their last state.
+    """
+
+    def __init__(self, system, u: np.ndarray, last_step: np.ndarray | None):
+        self.full_system = system
+        self.system = system
+        self.u = u
+        self.n_samples = u.shape[0]
+        self.index = np.arange(u.shape[0])
+        self.dropped = self.index[:0]  # the samples left at the last drop
+        self.rows: slice | np.ndarray = slice(None)  # where the active samples are in the batch
+        self.last_step = last_step
+        self.first_held = u.shape[1] if last_step is None else int(last_step.min())
+
+    def drop_ended(self, n: int) -> np.ndarray | None:
+        """Leave the samples whose last step is ``n``; the mask of those kept, or None when
+        none leaves (the system cannot be split, or every sample ends)."""
+        keep = self.last_step > n
+        split = getattr(self.full_system, "rows", None)
+        if keep.all() or not keep.any() or split is None:
+            return None
+        system = split(self.index[keep])
+        if system is None:
+            return None
+        self.system = system
+        self.dropped = self.index[~keep]
+        self.index = self.index[keep]
+        self.rows = self.index
+        self.u = self.u[keep]
+        self.last_step = self.last_step[keep]
+        self.first_held = int(self.last_step.min())
+        return keep
+
+    def in_batch(self, mask: np.ndarray) -> np.ndarray:
+        """A mask over the active samples as a mask over the whole batch."""
+        full = np.zeros(self.n_samples, dtype=bool)
+        full[self.index[mask]] = True
+        return full
+
+
 class _DelayLines:
     """History of the delay inputs ``z`` at the step times, read back ``tau`` later.
 
@@ -340,6 +396,7 @@ class _DelayLines:
     def __init__(self, z0: np.ndarray, delays_steps: np.ndarray, n_t: int, passes: int):
         n_s, n_w = z0.shape
         self.z0 = z0
+        self._delays_steps, self._passes = delays_steps, passes
         self.zero = delays_steps == 0.0
         self.any_zero = bool(self.zero.any())
         self.passes = passes if self.any_zero else 1
@@ -354,6 +411,14 @@ class _DelayLines:
         self._weight = [lag - lo for lag, lo in zip(self._lag, lower, strict=True)]
         self._first = [lo * self._stride + self._cell for lo in lower]  # flat index at n = 0
         self._in_history_from = [int(-lo.min(initial=0)) for lo in lower]  # n without prehistory
+
+    def rows(self, keep: np.ndarray) -> _DelayLines:
+        """The delay lines of the samples ``keep`` (a mask), with their history."""
+        lines = _DelayLines(
+            self.z0[keep], self._delays_steps[keep], self.history.shape[0], self._passes
+        )
+        lines.history[:] = self.history[:, keep]
+        return lines
 
     def delayed(self, n: int, stage: int) -> np.ndarray:
         """``z(t_n + c h - tau)`` for stage ``c = (0, 1/2, 1)[stage]`` of step ``n``, (n_s, n_w)."""

@@ -8,7 +8,7 @@ The batched fixed-step RK4 of :mod:`hqcert.dynamics.integrate` is the production
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import control
 import numpy as np
@@ -120,12 +120,7 @@ class Simulation:
 
 def _single(vehicle):
     """The vehicle with the per-sample parameters of its first sample (for derived outputs)."""
-    return replace(
-        vehicle,
-        mass_kg=vehicle.mass_kg[:1],
-        inertia_kg_m2=vehicle.inertia_kg_m2[:1],
-        motor_time_constant_s=vehicle.motor_time_constant_s[:1],
-    )
+    return vehicle.rows(slice(0, 1))
 
 
 def simulate(

@@ -19,6 +19,7 @@ divides by the airspeed.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -278,6 +279,21 @@ class Vehicle:
             *((f"omega_{n}", "rad/s") for n in self.rotor_names),
             *((f"omega_{n}", "rad/s") for n in self.pusher_names),
         ]
+
+    def rows(self, index) -> Vehicle:
+        """The vehicle of some samples: the per-sample parameters (mass, inertia, motor time
+        constants) at ``index`` (an index array or slice); parameters shared by all samples
+        stay shared."""
+
+        def pick(values: np.ndarray) -> np.ndarray:
+            return values if values.shape[0] == 1 else values[index]
+
+        return dataclasses.replace(
+            self,
+            mass_kg=pick(self.mass_kg),
+            inertia_kg_m2=pick(self.inertia_kg_m2),
+            motor_time_constant_s=pick(self.motor_time_constant_s),
+        )
 
     def omega_limits_rad_s(self) -> tuple[np.ndarray, np.ndarray]:
         """Lowest and highest rotor speed a motor can be commanded to (0 and 0 when off)."""

@@ -390,6 +390,13 @@ class SampledWind:
         rates = None if self.rates_rad_s is None else motion[..., 3:]
         return AirMotion(velocity, rates)
 
+    def rows(self, index: np.ndarray) -> SampledWind:
+        """The wind of the samples ``index`` (itself when shared by all samples)."""
+        if self.n_samples == 1:
+            return self
+        rates = None if self.rates_rad_s is None else self.rates_rad_s[index]
+        return SampledWind(self.t_s, self.velocity_m_s[index], rates, self.frame)
+
     def for_sample(self, i: int) -> SampledWind:
         if self.n_samples == 1:
             return self
