@@ -6,8 +6,9 @@ that enter the delays and receives the delayed signals ``w_k(t) = z_k(t - tau_k)
 Runge-Kutta method, vectorised over the samples (the only Python loop is over time steps). Each
 delay line keeps the history of ``z`` at the step times and reads it back at ``t - tau``, so
 every delay is exact in time (no Padé approximant); values between step times are interpolated
-linearly. :func:`simulate_solve_ivp` is an adaptive-step reference for systems whose delays are
-all zero.
+linearly. Records of different lengths fly in one batch (``n_steps``): every operation on the
+batch is row by row, so a sample's numbers do not depend on the batch it is flown in.
+:func:`simulate_solve_ivp` is an adaptive-step reference for systems whose delays are all zero.
 """
 
 from __future__ import annotations
@@ -41,7 +42,9 @@ class DelayedSystem(Protocol):
     Notes
     -----
     A system holding per-sample parameters also defines ``sample(i) -> DelayedSystem``, the
-    system of sample ``i`` alone (a batch of one), for :func:`simulate_solve_ivp`.
+    system of sample ``i`` alone (a batch of one), for :func:`simulate_solve_ivp`, and may
+    define ``rows(index) -> DelayedSystem | None``, the system of some samples, so that
+    :func:`simulate_rk4` drops records that end early (``n_steps``) from the batch.
     """
 
     n_states: int
@@ -155,9 +158,10 @@ def simulate_rk4(
         starting from the previous value; a chain of ``m`` zero-delay levels needs ``m``.
     n_steps : array_like of int, shape (n_samples,), optional
         Steps each sample is integrated (default all ``n_t - 1``): records of different lengths
-        flown in one batch. After its last step a sample's state is held (and not checked for
-        divergence); its history up to that step is what it would be flown alone, since every
-        operation on the batch is row by row.
+        flown in one batch. Its history up to its last step is what it would be flown alone,
+        since every operation on the batch is row by row; after it, its state is held (not part
+        of its record, not checked for divergence), and a system defining ``rows`` carries on
+        without it.
 
     Returns
     -------
