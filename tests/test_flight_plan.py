@@ -8,7 +8,7 @@ from hqcert.resources import data_dir
 
 
 @pytest.fixture(scope="module")
-def bundled(reference_aircraft):
+def bundled():
     plan, _ = load_plan(data_dir("models") / "polimi-evtol" / "plans" / "hover.yaml")
     return plan, {c.name: c for c in plan.conditions}
 
