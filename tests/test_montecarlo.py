@@ -315,6 +315,9 @@ def test_streamed_statistics_equal_those_of_the_whole_frame(tmp_path, monkeypatc
         hold=False,
     )
     assert batches.frames is None and len(batches.partials) == 9
+    for part in batches.partials:  # nothing a batch keeps holds on to the batch's arrays
+        kept = [part["unstable"], part["bw"][0], *part["bw"][1].values()]
+        assert all(v.base is None for v in kept)
     assert assess_mc.metric_summary(batches) == assess_mc.metric_summary(frame)
     judged = assess_mc.merge_judged(batches.partials)
     levels_, values = judged["bw"]

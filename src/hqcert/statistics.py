@@ -152,7 +152,8 @@ def rank_correlations(values: np.ndarray, metric: np.ndarray) -> np.ndarray:
 
 def summary(metric: np.ndarray) -> dict:
     """Mean, standard deviation and percentiles of the defined samples of a metric."""
-    keep = metric[np.isfinite(metric)]
+    finite = np.isfinite(metric)
+    keep = metric if finite.all() else metric[finite]  # no copy of a long column without need
     if keep.size == 0:
         return {"n_defined": 0}
     p = np.percentile(keep, [2.5, 5, 50, 95, 97.5])

@@ -332,7 +332,7 @@ def metric_summary(frame: pd.DataFrame | montecarlo.Batches) -> dict:
     out = {}
     for name in names:
         values = np.asarray(column(name), dtype=float)
-        if unstable is not None and name != "max_real_part_1_s":
+        if unstable is not None and name != "max_real_part_1_s" and unstable.any():
             values = values[~unstable]
         out[name] = summary(values)
     return out
@@ -600,10 +600,11 @@ def judge_batch(judges: tuple[Judge, ...], frame: pd.DataFrame) -> dict:
     """One batch judged: its unstable flags, and per check its Level codes and judged values
     (values only for samples below :data:`PER_SAMPLE_LIMIT`)."""
     keep = max(0, PER_SAMPLE_LIMIT - int(frame.index[0]))
-    out = {"unstable": frame["unstable"].to_numpy(dtype=bool)}
+    out = {"unstable": frame["unstable"].to_numpy(dtype=bool, copy=True)}
     for judge in judges:
         sampled, values = judge(frame)
-        out[judge.check_id] = (sampled, {q: v[:keep] for q, v in values.items()})
+        # copies: a view would keep the whole batch's arrays alive until the study ends
+        out[judge.check_id] = (sampled, {q: v[:keep].copy() for q, v in values.items()})
     return out
 
 
