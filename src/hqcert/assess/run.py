@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hqcert.assess.beside import Pending, can_fork_beside
 from hqcert.assess.cruise import bare_airframe_modes
 from hqcert.assess.disturbances import transient_values, turbulence_manoeuvre
 from hqcert.assess.kinds import Measured, kind_of
@@ -117,6 +118,7 @@ class ConditionEvidence:
         self.linear = linearize_closed_loop(aircraft, self.trim)
         self.modes = tuple(modes(self.linear, pade_order=plan.settings.pade_order))
         self.unstable = unstable_reason(self.modes)
+        self._flights: tuple[tuple, Pending] | None = None
         if checks is None:
             checks = [c for c in plan.checks if c.condition == self.name]
         # the evidence the checks here ask for, by name, in plan order
@@ -166,16 +168,33 @@ class ConditionEvidence:
             )
         return plan
 
-    @functools.cached_property
-    def flown(self) -> dict[tuple[str, Hashable], object]:
-        """The result of every manoeuvre of :meth:`flight_plan`, flown as one batch."""
+    def start_flights(self, *, fork: bool) -> None:
+        """Begin flying :meth:`flight_plan` as one batch: in a forked process beside this one
+        (``fork``), or here when :attr:`flown` is first read. Nothing to fly, nothing begun."""
         plan = self.flight_plan()
+        if not plan or self._flights is not None:
+            return
         records = sum(m.n_records for m in plan.values())
         what = "; ".join(m.label for m in plan.values())
         records_text = "1 record" if records == 1 else f"{records} records in one batch"
-        self.log.stage(f"fly {records_text} at {self.where}: {what}")
-        results = manoeuvres.fly(self.aircraft, self.trim, list(plan.values()))
-        return dict(zip(plan, results, strict=True))
+        beside = " (in a second process)" if fork else ""
+        self.log.stage(f"fly {records_text} at {self.where}{beside}: {what}")
+        fly = functools.partial(manoeuvres.fly, self.aircraft, self.trim, list(plan.values()))
+        self._flights = tuple(plan), Pending(fly, f"the flights at {self.where}", fork=fork)
+
+    def stop_flights(self) -> None:
+        """Stop flights begun in a second process and not read (an error elsewhere)."""
+        if self._flights is not None:
+            self._flights[1].cancel()
+
+    @functools.cached_property
+    def flown(self) -> dict[tuple[str, Hashable], object]:
+        """The result of every manoeuvre of :meth:`flight_plan`, flown as one batch."""
+        self.start_flights(fork=False)
+        if self._flights is None:
+            return {}
+        keys, pending = self._flights
+        return dict(zip(keys, pending.result(), strict=True))
 
     @property
     def identified(self) -> dict:
@@ -282,19 +301,25 @@ def run_assessment(
         f"{len(plan.fidelity)} fidelity cards"
     )
     evidence = {c.name: ConditionEvidence(aircraft, c, plan, log) for c in plan.conditions}
-    checks = []
-    for check in plan.checks:
-        checks.append(_run_check(check, evidence[check.condition], library))
-        if plan.uncertainty is None:
+    fork = can_fork_beside() if options.fly_beside is None else options.fly_beside
+    try:
+        if fork:  # the conditions' flights beside the failure cases and the Monte Carlo
+            for e in evidence.values():
+                e.start_flights(fork=True)
+        trims = {name: e.trim for name, e in evidence.items()}
+        failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log, trims)
+        uncertainty = None
+        if plan.uncertainty is not None:
+            uncertainty = run_uncertainty(plan, aircraft, evidence, library, options)
+        checks = []
+        for check in plan.checks:
+            checks.append(_run_check(check, evidence[check.condition], library))
+            if uncertainty is not None:
+                checks[-1] = with_probability(checks[-1], uncertainty.checks[check.id])
             log.result(checks[-1])
-    trims = {name: e.trim for name, e in evidence.items()}
-    failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log, trims)
-    uncertainty = None
-    if plan.uncertainty is not None:
-        uncertainty = run_uncertainty(plan, aircraft, evidence, library, options)
-        checks = [with_probability(c, uncertainty.checks[c.id]) for c in checks]
-        for check in checks:
-            log.result(check)
+    finally:
+        for e in evidence.values():
+            e.stop_flights()
     criteria_files = {
         f.resolve(): input_file("criteria", f, plan_path.parent) for f in library.files
     }

@@ -64,13 +64,18 @@ PER_SAMPLE_LIMIT = 10_000
 
 @dataclass(frozen=True)
 class RunOptions:
-    """How the Monte Carlo runs (none of it changes the numbers); ``log`` prints its stages and
-    progress bars."""
+    """How an assessment runs (none of it changes the numbers): where the Monte Carlo batches
+    run (``executor``, ``scheduler``, ``workers``, ``store``); whether each condition's flown
+    manoeuvres are flown in a forked process beside the failure cases and the Monte Carlo
+    (``fly_beside``; default: when two CPUs or more are available and the platform forks,
+    :func:`hqcert.assess.beside.can_fork_beside`); ``log`` prints the stages and progress
+    bars."""
 
     executor: str = "serial"
     scheduler: str | None = None
     workers: int | None = None
     store: Path | None = None
+    fly_beside: bool | None = None
     log: RunLog = dataclasses.field(default_factory=RunLog)
 
 
