@@ -90,3 +90,36 @@ def test_flights_flown_beside_equal_flights_flown_here(reference_aircraft):
     )
     for key in here:
         assert repr(beside[key]) == repr(here[key])
+
+
+@pytest.mark.slow
+@forks
+def test_ctrl_c_while_flights_fly_beside_ends_both_processes_with_one_line(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "report"
+    env = {k: v for k, v in os.environ.items() if k != "SOURCE_DATE_EPOCH"}
+    process = subprocess.Popen(
+        [sys.executable, "-m", "hqcert.cli.main", "assess", "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        start_new_session=True,  # its own process group, as a terminal's Ctrl-C reaches it
+    )
+    for line in process.stderr:
+        if "(in a second process)" in line:
+            break
+    time.sleep(1.0)
+    os.killpg(process.pid, signal.SIGINT)  # the parent and the forked child, as Ctrl-C does
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 130
+    assert "Traceback" not in err
+    assert err.strip().splitlines()[-1].startswith("hqcert: interrupted; no output written")
+    assert not out.exists()
+    time.sleep(0.5)
+    with pytest.raises(ProcessLookupError):  # no process of the group is left
+        os.killpg(process.pid, 0)

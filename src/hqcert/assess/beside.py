@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from collections.abc import Callable
 
 from hqcert.errors import AnalysisError
@@ -79,6 +80,10 @@ class Pending:
 
 
 def _child(func: Callable[[], object], writer) -> None:
+    # the parent answers Ctrl-C and SIGTERM (and stops this process with SIGTERM): no handler
+    # inherited from it runs here, nothing is printed
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     try:
         message = (True, func())
     except Exception as exc:  # raised again in the parent by Pending.result
