@@ -6,7 +6,7 @@ import control
 import numpy as np
 import pytest
 
-from hqcert.model.linear import InternalDelay, LinearModel, Signal
+from delayed_loop import delayed_loop
 from hqcert.model.pade import pade_realization, pade_unit_realization
 
 
@@ -25,17 +25,7 @@ def test_realization_is_the_pade_approximant(order, delay_s):
 def test_closed_delay_loop_poles_are_those_of_the_pade_loop():
     """x' = -x + u(t - τ) fed back u = -2 x: poles of (s + 1)(den) + 2 num = 0."""
     tau, order = 0.2, 3
-    model = LinearModel(
-        name="loop",
-        A=np.array([[-1.0]]),
-        B=np.array([[0.0, 1.0]]),
-        C=np.array([[1.0], [-2.0]]),
-        D=np.zeros((2, 2)),
-        states=(Signal("x", "-"),),
-        inputs=(Signal("u", "-"),),
-        outputs=(Signal("x", "-"),),
-        internal_delays=(InternalDelay("loop", tau),),
-    )
+    model = delayed_loop(tau)
     num, den = control.pade(tau, order)
     expected = np.roots(np.polyadd(np.polymul([1.0, 1.0], den), 2.0 * np.asarray(num)))
     poles = np.linalg.eigvals(np.asarray(model.rational(order).A))

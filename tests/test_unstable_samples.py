@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from delayed_loop import delayed_loop
 from hqcert.assess.uncertainty import _check_probability, _judges, judge_batch, merge_judged
 from hqcert.criteria.library import load_criteria
 from hqcert.criteria.similarity import AS_FULL_SIZE
@@ -168,23 +169,9 @@ def test_every_batched_metric_of_an_unstable_sample_carries_the_unstable_reason(
     """x' = -x - 2 x(t - τ): stable for τ = 0.1 s, unstable beyond τ = 2π/(3√3) ≈ 1.21 s."""
     from hqcert.metrics.batch import batch_analytic_metrics
     from hqcert.metrics.stability import UNSTABLE_TEXT
-    from hqcert.model.linear import InternalDelay, LinearModel, Signal
     from hqcert.model.linear_batch import LinearModelBatch
 
-    def model(tau_s):
-        return LinearModel(
-            name="delayed loop",
-            A=np.array([[-1.0]]),
-            B=np.array([[0.0, 1.0]]),
-            C=np.array([[1.0], [-2.0]]),
-            D=np.zeros((2, 2)),
-            states=(Signal("x", "-"),),
-            inputs=(Signal("u", "-"),),
-            outputs=(Signal("x", "-"),),
-            internal_delays=(InternalDelay("loop", tau_s),),
-        )
-
-    batch = LinearModelBatch.from_models([model(0.1), model(2.0)])
+    batch = LinearModelBatch.from_models([delayed_loop(0.1), delayed_loop(2.0)])
     result = batch_analytic_metrics(batch, {}, tracked_modes=[-1.0])
     assert result.values["unstable"].tolist() == [False, True]
     assert list(result.reason("mode.0.real_1_s")) == ["", UNSTABLE_TEXT]
