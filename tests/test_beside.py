@@ -8,6 +8,7 @@ import pytest
 from hqcert.assess.beside import Pending, can_fork_beside
 from hqcert.assess.plan import load_plan
 from hqcert.assess.run import ConditionEvidence
+from hqcert.assess.uncertainty import RunOptions, begin_uncertainty
 from hqcert.errors import AnalysisError, InputError
 from hqcert.resources import data_dir
 
@@ -90,6 +91,30 @@ def test_flights_flown_beside_equal_flights_flown_here(reference_aircraft):
     )
     for key in here:
         assert repr(beside[key]) == repr(here[key])
+
+
+@forks
+def test_sampled_quickness_flown_beside_equals_flown_here(reference_aircraft):
+    plan, _ = load_plan(data_dir("models") / "polimi-evtol" / "plans" / "hover.yaml")
+    plan = plan.model_copy(
+        update={
+            "checks": [c for c in plan.checks if c.id == "roll-quickness-hover"],
+            "uncertainty": plan.uncertainty.model_copy(update={"nonlinear_samples": 2}),
+        }
+    )
+    hover = next(c for c in plan.conditions if c.name == "hover")
+    evidence = {"hover": ConditionEvidence(reference_aircraft, hover, plan)}
+    flown = []
+    for fork in (True, False):
+        begun = begin_uncertainty(plan, reference_aircraft, evidence, RunOptions(), fork=fork)
+        assert (begun.quickness._process is not None) == fork
+        flown.append(begun.quickness.result())
+    beside, here = flown
+    assert list(beside) == list(here) == ["roll-quickness-hover"]
+    frame = here["roll-quickness-hover"]
+    assert frame.shape == (2, 2 * len(plan.checks[0].changes_deg))
+    assert np.isfinite(frame.to_numpy()).all()
+    assert beside["roll-quickness-hover"].equals(frame)
 
 
 @pytest.mark.slow

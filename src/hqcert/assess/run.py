@@ -33,6 +33,7 @@ from hqcert.assess.results import (
 from hqcert.assess.uncertainty import (
     RunOptions,
     apply_overrides,
+    begin_uncertainty,
     run_uncertainty,
     sampled_axis_bands,
     with_probability,
@@ -302,15 +303,18 @@ def run_assessment(
     )
     evidence = {c.name: ConditionEvidence(aircraft, c, plan, log) for c in plan.conditions}
     fork = can_fork_beside() if options.fly_beside is None else options.fly_beside
+    begun = None
     try:
         if fork:  # the conditions' flights beside the failure cases and the Monte Carlo
             for e in evidence.values():
                 e.start_flights(fork=True)
+        if plan.uncertainty is not None:  # its flown studies beside the rest too
+            begun = begin_uncertainty(plan, aircraft, evidence, options, fork=fork)
         trims = {name: e.trim for name, e in evidence.items()}
         failure_checks, failure_rows = run_failures(plan, plan_path, aircraft, library, log, trims)
         uncertainty = None
-        if plan.uncertainty is not None:
-            uncertainty = run_uncertainty(plan, aircraft, evidence, library, options)
+        if begun is not None:
+            uncertainty = run_uncertainty(plan, aircraft, evidence, library, options, begun)
         checks = []
         for check in plan.checks:
             checks.append(_run_check(check, evidence[check.condition], library))
@@ -320,6 +324,8 @@ def run_assessment(
     finally:
         for e in evidence.values():
             e.stop_flights()
+        if begun is not None:
+            begun.stop()
     criteria_files = {
         f.resolve(): input_file("criteria", f, plan_path.parent) for f in library.files
     }

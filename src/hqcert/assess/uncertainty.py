@@ -33,6 +33,7 @@ import numpy as np
 import pandas as pd
 import pydantic
 
+from hqcert.assess.beside import Pending
 from hqcert.assess.kinds import kind_of
 from hqcert.assess.log import RunLog
 from hqcert.atomic import safe_name
@@ -184,15 +185,55 @@ class UncertaintyResults:
         return files
 
 
-def run_uncertainty(
-    plan, aircraft, evidence: dict, library: CriteriaLibrary, options: RunOptions
-) -> UncertaintyResults:
-    """The Monte Carlo of every check of ``plan`` (see the module text)."""
+@dataclass
+class BegunUncertainty:
+    """The part of a plan's Monte Carlo begun before the rest: the design, and the flown
+    (nonlinear) quickness studies, which depend on nothing else and may run in a process
+    beside this one (:func:`begin_uncertainty`)."""
+
+    parameters: tuple
+    design: montecarlo.Design
+    quickness: Pending
+
+    def stop(self) -> None:
+        """Stop the flown studies begun in a second process and not read (an error elsewhere)."""
+        self.quickness.cancel()
+
+
+def begin_uncertainty(plan, aircraft, evidence: dict, options: RunOptions, *, fork: bool):
+    """Draw the design of ``plan``'s Monte Carlo and begin its flown quickness studies, in a
+    forked process beside this one when ``fork`` and the executor is the serial one (another
+    executor runs its own processes). Where they run does not change a number.
+
+    Returns
+    -------
+    BegunUncertainty
+        To hand to :func:`run_uncertainty`.
+    """
     spec: UncertaintySpec = plan.uncertainty
     if options.store is not None:
         open_store(options.store)
     parameters, origins = resolve(aircraft, spec.paths)
     design = montecarlo.draw(spec, parameters, origins)
+    fork = fork and options.executor == "serial"
+    quickness = _sampled_quickness(plan, aircraft, evidence, design, spec, options, fork=fork)
+    return BegunUncertainty(parameters, design, quickness)
+
+
+def run_uncertainty(
+    plan,
+    aircraft,
+    evidence: dict,
+    library: CriteriaLibrary,
+    options: RunOptions,
+    begun: BegunUncertainty | None = None,
+) -> UncertaintyResults:
+    """The Monte Carlo of every check of ``plan`` (see the module text); ``begun``: what
+    :func:`begin_uncertainty` began (begun here, in this process, when omitted)."""
+    spec: UncertaintySpec = plan.uncertainty
+    if begun is None:
+        begun = begin_uncertainty(plan, aircraft, evidence, options, fork=False)
+    parameters, design = begun.parameters, begun.design
     kept_rows = design.rows(0, PER_SAMPLE_LIMIT)
     metrics, model_error, tracked, sobol, envelopes = {}, {}, {}, {}, {}
     summaries, stores, judged = {}, {}, {}
@@ -262,7 +303,7 @@ def run_uncertainty(
                 if _linear(c)
             }
             sobol[condition.name] = sobol_study(study, design, spec, columns)
-    flown = _sampled_quickness(plan, aircraft, evidence, design, spec, options)
+    flown = begun.quickness.result()
     results = {}
     for check in plan.checks:
         if check.id in flown:
@@ -343,12 +384,14 @@ def metric_summary(frame: pd.DataFrame | montecarlo.Batches) -> dict:
     return out
 
 
-def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[str, pd.DataFrame]:
-    """Per quickness check, the flown points of the first ``nonlinear_samples`` samples; the
-    quickness checks of a condition are flown together (one batch per sample batch)."""
+def _sampled_quickness(plan, aircraft, evidence, design, spec, options, *, fork: bool) -> Pending:
+    """Per quickness check, the flown points of the first ``nonlinear_samples`` samples (a
+    :class:`~hqcert.assess.beside.Pending` dict of frames by check id, computed in a forked
+    process when ``fork``); the quickness checks of a condition are flown together (one batch
+    per sample batch)."""
     columns = [j for j, i in enumerate(design.ids) if nonlinear_path(i)]
     if spec.nonlinear_samples == 0 or not columns:
-        return {}
+        return Pending(dict, "no flown studies", fork=False)
     n = min(spec.nonlinear_samples, design.n_samples)
     subset = dataclasses.replace(
         design,
@@ -357,7 +400,7 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
         distributions=tuple(design.distributions[j] for j in columns),
     )
     flown = [c for c in plan.checks if kind_of(c).sampled(c) == "flown"]
-    out = {}
+    studies = []
     for condition in dict.fromkeys(c.condition for c in flown):
         checks = [c for c in flown if c.condition == condition]
         changes: dict[str, dict[float, None]] = {}  # per axis, the union of its checks' changes
@@ -376,26 +419,39 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options) -> dict[
         batch = spec.batch_samples(n)
         if spec.batch_size is not None:
             batch = max(1, spec.batch_size // flights)
-        options.log.stage(_study_line(label, "nonlinear model", n, batch))
-        frame = montecarlo.run(
-            montecarlo.evaluate_quickness,
-            study,
-            subset,
-            batch_size=batch,
-            executor=options.executor,
-            scheduler=options.scheduler,
-            workers=options.workers,
-            store=store,
-            progress=functools.partial(options.log.bar, label=label),
-        )
-        for check in checks:
-            own = [
-                f"{check.axis}.{c:g}deg.{q}"
-                for c in check.changes_deg
-                for q in ("attitude_change_min_deg", "quickness_per_s")
-            ]
-            out[check.id] = frame[own]
-    return out
+        line = _study_line(label, "nonlinear model", n, batch)
+        if fork:  # said when begun; the child draws no progress bar
+            options.log.stage(f"{line} (in a second process)")
+        studies.append((checks, study, batch, store, line, label))
+
+    def fly() -> dict[str, pd.DataFrame]:
+        out = {}
+        for checks, study, batch, store, line, label in studies:
+            progress = None
+            if not fork:  # said when flown here
+                options.log.stage(line)
+                progress = functools.partial(options.log.bar, label=label)
+            frame = montecarlo.run(
+                montecarlo.evaluate_quickness,
+                study,
+                subset,
+                batch_size=batch,
+                executor=options.executor,
+                scheduler=options.scheduler,
+                workers=options.workers,
+                store=store,
+                progress=progress,
+            )
+            for check in checks:
+                own = [
+                    f"{check.axis}.{c:g}deg.{q}"
+                    for c in check.changes_deg
+                    for q in ("attitude_change_min_deg", "quickness_per_s")
+                ]
+                out[check.id] = frame[own]
+        return out
+
+    return Pending(fly, "the Monte Carlo quickness flights", fork=fork)
 
 
 def _quickness_probability(
