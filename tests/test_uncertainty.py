@@ -307,19 +307,9 @@ def test_unphysical_sampled_inertia_is_refused(aircraft):
         sampled_closed_loop(aircraft, point, ("mass.mass_kg",), np.array([[7.0]]))
 
 
-def test_response_curve_node_at_the_nominal_is_not_retrimmed(aircraft, monkeypatch):
-    """A response curve re-trims each node but the nominal one (whose change is zero by
-    definition): one trim for the nominal model, one per other node, two for the spline check."""
+def _counted_trims(monkeypatch):
     import hqcert.uncertainty.parametric as parametric
-    from hqcert.dynamics.trim import TrimCondition
 
-    spec = ParameterSpec.model_validate(
-        {"path": "mass.inertia.ixx_kg_m2", "distribution": "uniform", "low": 0.8, "high": 0.9}
-    )
-    (parameter,) = expand(aircraft, spec.path)
-    distribution = spec.frozen(parameter.nominal)
-    nodes = parametric._nodes(parameter, distribution)
-    assert parameter.nominal in nodes
     calls = []
     real_trim = parametric.trim
 
@@ -328,8 +318,67 @@ def test_response_curve_node_at_the_nominal_is_not_retrimmed(aircraft, monkeypat
         return real_trim(changed, condition)
 
     monkeypatch.setattr(parametric, "trim", counted)
+    return calls
+
+
+@pytest.mark.parametrize(
+    ("path", "spread", "retrimmed"),
+    [
+        ("mass.inertia.ixx_kg_m2", {"distribution": "uniform", "low": 0.8, "high": 0.9}, False),
+        ("surfaces.horizontal_tail.table.cl", {"distribution": "normal", "std_pct": 10}, True),
+    ],
+)
+def test_response_curve_retrims_only_where_the_trim_can_move(
+    aircraft, monkeypatch, path, spread, retrimmed
+):
+    """A response curve re-trims each node but the nominal one (whose change is zero by
+    definition), and the spline check's two points, for a parameter that moves the trim (a
+    table); an inertia or motor time constant enters no steady force or moment, so its nodes
+    are linearised at the nominal trim: one trim in all, the nominal one."""
+    import hqcert.uncertainty.parametric as parametric
+    from hqcert.dynamics.trim import TrimCondition
+
+    spec = ParameterSpec.model_validate({"path": path, **spread})
+    (parameter,) = expand(aircraft, spec.path)
+    distribution = spec.frozen(parameter.nominal)
+    nodes = parametric._nodes(parameter, distribution)
+    assert parameter.nominal in nodes
+    calls = _counted_trims(monkeypatch)
     model = parametric.from_aircraft(aircraft, TrimCondition(), [parameter], [distribution])
-    assert len(calls) == 1 + (nodes.size - 1) + len(parametric.CHECK_QUANTILES)
+    others = (nodes.size - 1) + len(parametric.CHECK_QUANTILES)
+    assert len(calls) == 1 + (others if retrimmed else 0)
     at = int(np.flatnonzero(nodes == parameter.nominal)[0])
     for name in parametric.MATRICES:
         assert not model.curves[0][1][name][at].any()
+
+
+@pytest.mark.parametrize(
+    ("path", "value"),
+    [
+        ("mass.inertia.ixx_kg_m2", 0.95),
+        ("mass.inertia.iyy_kg_m2", 1.25),
+        ("lift_rotor_types.lift_propeller.motor.time_constant_s", 0.06),
+    ],
+)
+def test_an_inertia_or_motor_lag_leaves_the_trim_and_the_model_at_it_unchanged(
+    aircraft, path, value
+):
+    """The premise of linearising such a parameter's nodes at the nominal trim: the re-trimmed
+    aircraft trims where the nominal does (to the solver's tolerance) and its model there is
+    the model at the nominal trim."""
+    from hqcert.dynamics.linearize import linearize_closed_loop
+    from hqcert.dynamics.trim import TrimCondition, trim
+
+    nominal = trim(aircraft, TrimCondition())
+    changed = perturbed(aircraft, {path: value})
+    moved = trim(changed, TrimCondition())
+    for name in ("x_vehicle", "virtual_n_nm", "pusher_omega_rad_s"):
+        np.testing.assert_allclose(
+            getattr(moved.point, name), getattr(nominal.point, name), rtol=1e-8, atol=1e-9
+        )
+    at_nominal = linearize_closed_loop(changed, nominal)
+    retrimmed = linearize_closed_loop(changed, moved)
+    for name in ("A", "B", "C", "D"):
+        exact, used = np.asarray(getattr(retrimmed, name)), np.asarray(getattr(at_nominal, name))
+        assert np.abs(used - exact).max() <= 1e-6 * max(1.0, np.abs(exact).max())
+    assert not np.array_equal(at_nominal.A, linearize_closed_loop(aircraft, nominal).A)

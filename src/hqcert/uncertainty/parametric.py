@@ -3,7 +3,8 @@
 For an aircraft, each model parameter gets its *response curve*: the exact change of the
 closed-loop matrices when that parameter alone moves to each of seven nodes spanning its
 distribution (the 0.1 %, 2.3 %, 15.9 %, 50 %, 84.1 %, 97.7 % and 99.9 % quantiles and the
-nominal), each a re-trimmed, re-linearised model; between nodes the change is a cubic spline
+nominal), each a re-linearised model (re-trimmed unless the parameter cannot move the trim:
+an inertia or a motor time constant); between nodes the change is a cubic spline
 of the parameter, entry by entry. A sample's model is the nominal plus the sum of its
 parameters' changes: exact at the nodes, nonlinear in each parameter (an inertia or a motor lag
 enters as 1/p), additive across parameters. Two errors are measured and reported: the spline's
@@ -23,12 +24,13 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from hqcert.dynamics.linearize import linearize_closed_loop
-from hqcert.dynamics.trim import TrimCondition, trim
+from hqcert.dynamics.trim import TrimCondition, TrimResult, trim
 from hqcert.errors import AnalysisError, InputError
 from hqcert.metrics.threads import one_blas_thread
 from hqcert.model.linear import LinearModel
 from hqcert.model.linear_batch import LinearModelBatch
 from hqcert.model.load import Aircraft
+from hqcert.uncertainty.nonlinear import nonlinear_path
 from hqcert.uncertainty.parameters import (
     Parameter,
     delay_indices,
@@ -206,7 +208,8 @@ def from_aircraft(
     AnalysisError
         When a perturbed aircraft cannot be trimmed (the message names the parameter).
     """
-    nominal = linearize_closed_loop(aircraft, trim(aircraft, condition))
+    nominal_trim = trim(aircraft, condition)
+    nominal = linearize_closed_loop(aircraft, nominal_trim)
     d = len(parameters)
     gradients = {name: np.zeros((d, *getattr(nominal, name).shape)) for name in MATRICES}
     targets, curves, errors = [], [], []
@@ -217,10 +220,12 @@ def from_aircraft(
             errors.append(None)
             continue
         targets.append(None)
-        curve = _curve(aircraft, condition, parameter, distributions[j], nominal)
+        curve = _curve(aircraft, condition, nominal_trim, parameter, distributions[j], nominal)
         curves.append(curve)
         errors.append(
-            _curve_error(aircraft, condition, parameter, distributions[j], nominal, curve)
+            _curve_error(
+                aircraft, condition, nominal_trim, parameter, distributions[j], nominal, curve
+            )
         )
     model = ParametricModel(
         nominal, tuple(parameters), gradients, tuple(targets), tuple(curves), tuple(errors)
@@ -230,7 +235,7 @@ def from_aircraft(
     worst = 0.0
     for row in np.atleast_2d(joint_values):
         changes = {p.id: v for p, v in zip(parameters, row, strict=True) if p.kind != "delay"}
-        exact = _exact(aircraft, condition, changes, nominal)
+        exact = _exact(aircraft, condition, nominal_trim, changes, nominal)
         predicted = model.changes(row[None])
         worst = max(worst, _relative(exact, {n: v[0] for n, v in predicted.items()}, nominal))
     return dataclasses.replace(model, interaction_error=worst)
@@ -243,24 +248,26 @@ def _nodes(parameter: Parameter, distribution) -> np.ndarray:
     return nodes[keep]
 
 
-def _curve(aircraft, condition, parameter, distribution, nominal):
+def _curve(aircraft, condition, nominal_trim, parameter, distribution, nominal):
     nodes = _nodes(parameter, distribution)
     changes = {name: [] for name in MATRICES}
     for value in nodes:
         # the node at the nominal value is the nominal model: no re-trim
         moved = {} if value == parameter.nominal else {parameter.id: value}
-        exact = _exact(aircraft, condition, moved, nominal)
+        exact = _exact(aircraft, condition, nominal_trim, moved, nominal)
         for name in MATRICES:
             changes[name].append(exact[name])
     return nodes, {name: np.array(v) for name, v in changes.items()}
 
 
-def _curve_error(aircraft, condition, parameter, distribution, nominal, curve) -> float:
+def _curve_error(
+    aircraft, condition, nominal_trim, parameter, distribution, nominal, curve
+) -> float:
     """Largest relative error of the spline at two points between nodes."""
     nodes, node_changes = curve
     worst = 0.0
     for value in distribution.ppf(CHECK_QUANTILES):
-        exact = _exact(aircraft, condition, {parameter.id: value}, nominal)
+        exact = _exact(aircraft, condition, nominal_trim, {parameter.id: value}, nominal)
         predicted = {}
         for name in MATRICES:
             shape = node_changes[name].shape[1:]
@@ -270,14 +277,23 @@ def _curve_error(aircraft, condition, parameter, distribution, nominal, curve) -
     return worst
 
 
-def _exact(aircraft, condition, changes: dict[str, float], nominal) -> dict[str, np.ndarray]:
-    """The exact change of the matrices for a set of parameter values (re-trimmed)."""
+def _exact(
+    aircraft, condition, nominal_trim: TrimResult, changes: dict[str, float], nominal
+) -> dict[str, np.ndarray]:
+    """The exact change of the matrices for a set of parameter values: re-trimmed, unless
+    every changed parameter leaves the trim where it is (an inertia or a motor time constant,
+    :func:`~hqcert.uncertainty.nonlinear.nonlinear_path`: they enter no force or moment of a
+    steady state), then linearised at the nominal trim ``nominal_trim`` (of ``condition``)."""
     if not changes:
         return {name: np.zeros_like(np.asarray(getattr(nominal, name))) for name in MATRICES}
     changed = perturbed(aircraft, changes)
     text = ", ".join(f"{k} = {v:.6g}" for k, v in changes.items())
     try:
-        model = linearize_closed_loop(changed, trim(changed, condition))
+        if all(nonlinear_path(path) for path in changes):
+            at = nominal_trim
+        else:
+            at = trim(changed, condition)
+        model = linearize_closed_loop(changed, at)
     except AnalysisError as exc:
         raise AnalysisError(f"{text}: {exc}") from None
     if [s.name for s in model.states] != [s.name for s in nominal.states]:
