@@ -17,6 +17,10 @@ Nonlinear: ``--quickness`` flown attitude changes (default 1,000: 250 samples ×
 through the batched integrator with per-sample inertias and motor lags. Baseline: a loop of
 single-sample quickness studies of perturbed aircraft on a few samples, scaled.
 
+Floor: the share of one batch's time spent in the eigenvalues of the Padé-closed loop matrices
+(``numpy.linalg.eigvals``, one ``|L| + order·k`` matrix per sample), and the samples per second
+those alone would allow.
+
 Memory: the peak traced memory of one batch, and what 100,000 samples hold (design and metric
 tables; batches are evaluated one at a time per worker).
 
@@ -110,6 +114,7 @@ def main() -> None:
                 if group == "heave" and error > 1e-6:
                     heave_off.add(i)
 
+    eig_s, total_s, size = eigenvalue_share(study, design.values[: args.batch])
     tracemalloc.start()
     montecarlo.evaluate_linear(study, (0, design.values[: args.batch]))
     _, peak = tracemalloc.get_traced_memory()
@@ -117,7 +122,10 @@ def main() -> None:
     per_sample_bytes = frame.memory_usage(deep=True).sum() / len(frame) + 8 * len(design.ids)
 
     print(f"case: reference vehicle, hover, {len(design.ids)} uncertain parameters, {spec.sampler}")
-    print(f"response curves (re-trimmed, re-linearised, one-off): {setup_s:.2f} s")
+    print(
+        "response curves (re-linearised, re-trimmed where the trim moves), one-off: "
+        f"{setup_s:.2f} s"
+    )
     print(
         f"batched linear metrics, {args.samples} samples, {args.workers} processes: "
         f"{batched_s:.2f} s"
@@ -127,6 +135,13 @@ def main() -> None:
         "largest relative difference on those samples: "
         + ", ".join(f"{group} {value:.1e}" for group, value in sorted(worst.items()))
         + f" (heave: {len(heave_off)} of {args.baseline} samples differ by more than 1e-6)"
+    )
+    n_eval = min(args.batch, args.samples)
+    print(
+        f"one batch of {n_eval} in this process: {1e3 * total_s / n_eval:.3f} ms per sample, of "
+        f"which the eigenvalues of the Pade-closed loops ({size}x{size}, numpy.linalg.eigvals) "
+        f"{1e3 * eig_s / n_eval:.3f} ms ({100 * eig_s / total_s:.0f} %): those alone allow at "
+        f"most {args.workers * n_eval / eig_s:.0f} samples/s on {args.workers} processes"
     )
     print(
         f"memory: peak {peak / 1e6:.0f} MB per batch of {args.batch}; 100,000 samples hold "
@@ -159,6 +174,31 @@ def main() -> None:
     )
     print(f"samples_per_s: {args.samples / batched_s:.0f}")
     print(f"speedup_vs_loop: {loop_s / batched_s:.1f}")
+
+
+def eigenvalue_share(study, values) -> tuple[float, float, int]:
+    """Seconds spent in ``numpy.linalg.eigvals`` of the Pade-closed loop matrices while one
+    batch is evaluated here, the batch's seconds, and the largest matrix size."""
+    import hqcert.metrics._batch_modes as batch_modes
+
+    spent, sizes = [0.0], [0]
+    eigvals = np.linalg.eigvals
+
+    def timed(a):
+        start = time.perf_counter()
+        out = eigvals(a)
+        spent[0] += time.perf_counter() - start
+        sizes[0] = max(sizes[0], a.shape[-1])
+        return out
+
+    batch_modes.np.linalg.eigvals = timed
+    try:
+        start = time.perf_counter()
+        montecarlo.evaluate_linear(study, (0, values))
+        total_s = time.perf_counter() - start
+    finally:
+        batch_modes.np.linalg.eigvals = eigvals
+    return spent[0], total_s, sizes[0]
 
 
 if __name__ == "__main__":
