@@ -12,12 +12,11 @@ import scipy.io
 import yaml
 
 from hqcert.errors import InputError
+from hqcert.fidelity.alignment import Alignment, align
 from hqcert.fidelity.reference_data import (
     UNITS,
-    Alignment,
     ReferenceData,
     ReferenceOrigin,
-    align,
     load_reference,
     load_snapshots,
     reference_origin,

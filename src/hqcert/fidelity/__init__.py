@@ -2,7 +2,8 @@
 
 Modules: :mod:`.tolerances` (the requirement file and its schema), :mod:`.bands`,
 :mod:`.evaluation`, :mod:`.stability`, :mod:`.free_response` (the tolerance engine),
-:mod:`.results`, :mod:`.reference_data` (reference data, its import and alignment),
+:mod:`.results`, :mod:`.reference_data` (reference data and its import), :mod:`.alignment`
+(reference and model on one grid),
 :mod:`.frequency` (frequency-domain fidelity), :mod:`.cards` (the test cards of a plan).
 
 ``requirements/cs-fstd-h.yaml`` lists the helicopter FSTD validation tests (FAA 14 CFR Part 60

@@ -22,10 +22,10 @@ from hqcert.axes import ATTITUDE_AXES
 from hqcert.dynamics.simulate import simulate
 from hqcert.dynamics.trim import TrimResult, trim
 from hqcert.errors import InputError
+from hqcert.fidelity.alignment import align
 from hqcert.fidelity.bands import band, compare_snapshot, compare_time_history
 from hqcert.fidelity.reference_data import (
     ReferenceData,
-    align,
     load_reference,
     load_snapshots,
     reference_origin,
