@@ -257,6 +257,18 @@ def test_bandwidth_cli_bad_input_exits_2(capsys, args, message):
     assert message in capsys.readouterr().err
 
 
+def test_bandwidth_cli_delay_too_large_to_represent_is_one_error_line_without_warnings(capsys):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a numpy overflow warning would fail the call
+        assert main(["bandwidth", "--num", "4", "--den", "1,2,0", "--delay", "1e308"]) == 2
+    err = capsys.readouterr().err
+    assert err.strip().splitlines() == [
+        "hqcert: error: response: response must be finite and nonzero in the search band"
+    ]
+
+
 def test_modes_cli_json_for_a_second_order_system(tmp_path, capsys):
     # x'' + 2 zeta wn x' + wn^2 x = 0 with wn = 2, zeta = 0.25
     model = {

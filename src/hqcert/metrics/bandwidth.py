@@ -329,7 +329,9 @@ def _attitude_response(response, delay_s: float, integrate: bool) -> Response:
     def attitude(omega_rad_s: np.ndarray) -> np.ndarray:
         values = np.asarray(base(omega_rad_s), dtype=complex)
         if delay_s:
-            values = values * np.exp(-1j * omega_rad_s * delay_s)
+            # a phase too large to represent gives NaN, which the finiteness check reports
+            with np.errstate(over="ignore", invalid="ignore"):
+                values = values * np.exp(-1j * omega_rad_s * delay_s)
         if integrate:
             values = values / (1j * omega_rad_s)
         return values
