@@ -36,20 +36,23 @@ def write_ulog(path: Path, topics: dict, *, start_us: int = 0, interleave: bool 
     topics : dict
         ``name -> (fields, rows)``: ``fields`` a list of ``(c_type, name)`` after the implicit
         ``uint64_t timestamp``; ``rows`` a dict of equal-length arrays with ``timestamp`` [µs]
-        and every field.
+        and every field. A key ``(name, multi_id)`` writes that instance of the topic (a name
+        alone: instance 0); the instances of a name share its fields.
     interleave : bool
         Write the data messages of all topics in time order (as a logger does).
     """
     out = bytearray(b"ULog\x01\x12\x35" + bytes([1]) + struct.pack("<Q", start_us))
     out += _ulog_message("B", bytes(16) + bytes(24))
-    for name, (fields, _) in topics.items():
+    instances = {(k, 0) if isinstance(k, str) else k: v for k, v in topics.items()}
+    formats = {name: fields for (name, _), (fields, _) in instances.items()}
+    for name, fields in formats.items():
         text = ";".join(f"{t} {f}" for t, f in [("uint64_t", "timestamp"), *fields]) + ";"
         out += _ulog_message("F", f"{name}:{text}".encode())
     key = b"char[6] sys_name"
     out += _ulog_message("I", bytes([len(key)]) + key + b"hqcert")
     records = []
-    for msg_id, (name, (fields, rows)) in enumerate(topics.items()):
-        out += _ulog_message("A", struct.pack("<BH", 0, msg_id) + name.encode())
+    for msg_id, ((name, multi_id), (fields, rows)) in enumerate(instances.items()):
+        out += _ulog_message("A", struct.pack("<BH", multi_id, msg_id) + name.encode())
         layout = "<HQ" + "".join(_ULOG_TYPES[t] for t, _ in fields)
         for k, stamp in enumerate(rows["timestamp"]):
             values = [rows[f][k] for _, f in fields]

@@ -374,6 +374,30 @@ def test_several_outputs_give_a_simo_result(roll_record, tmp_path, capsys):
     assert "must contain {output}" in capsys.readouterr().err
 
 
+def test_ulog_instances_are_read_apart_by_their_multi_id(tmp_path):
+    """Two gyros logged as instances 0 and 1 of one topic (different rates and values):
+    ``topic.field`` reads instance 0, ``topic[1].field`` instance 1, each with its own times;
+    a missing instance names those there are."""
+    t0, t1 = np.arange(0.0, 2.0, 0.004), np.arange(0.0, 2.0, 0.005)
+    fields = [("float", "x")]
+    path = write_ulog(
+        tmp_path / "gyros.ulg",
+        {
+            ("sensor_gyro", 0): (fields, {"timestamp": microseconds(t0), "x": np.sin(t0)}),
+            ("sensor_gyro", 1): (fields, {"timestamp": microseconds(t1), "x": 2.0 + t1}),
+        },
+    )
+    first = load_record(path, ["sensor_gyro.x:rad/s"], trim="none")
+    second = load_record(path, ["sensor_gyro[1].x:rad/s"], trim="none")
+    assert np.allclose(first.time_s, t0) and np.allclose(second.time_s, t1)
+    assert np.allclose(first.signals["sensor_gyro.x"], np.sin(t0), atol=1e-6)
+    assert np.allclose(second.signals["sensor_gyro[1].x"], 2.0 + t1, atol=1e-6)
+    with pytest.raises(InputError, match=r"topic 'sensor_gyro' has no instance 2; instances: 0, 1"):
+        load_record(path, ["sensor_gyro[2].x:rad/s"], trim="none")
+    with pytest.raises(InputError, match=r"topics: sensor_gyro, sensor_gyro\[1\]"):
+        load_record(path, ["sensor_accel.x:m/s"], trim="none")
+
+
 def test_ulog_attitude_angles_from_the_quaternion(tmp_path):
     """vehicle_attitude.roll/pitch/yaw derived from q: the Z-Y-X angles a quaternion was built
     from (scipy's rotation as the second method), yaw continuous through ±180 deg."""

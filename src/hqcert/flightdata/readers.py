@@ -6,8 +6,8 @@ converted to SI; the samples are not resampled (see :mod:`hqcert.flightdata.resa
 * CSV (``.csv``): read by :func:`hqcert.fidelity.reference_data.load_reference` (a ``time_s``
   column, units in the header as ``name [unit]`` or in a ``<file>.yaml`` sidecar).
 * PX4 ULog (``.ulg``): read with pyulog. A signal is ``topic.field`` of the first instance
-  (``multi_id`` 0) of the topic; time is the message ``timestamp`` [µs] on the log's clock. A
-  topic with a quaternion ``q[0..3]`` (``vehicle_attitude``) also has the derived fields
+  (``multi_id`` 0) of the topic, or ``topic[k].field`` of its instance ``k``; time is the
+  message ``timestamp`` [µs] on the log's clock. A topic with a quaternion ``q[0..3]`` (``vehicle_attitude``) also has the derived fields
   ``roll``, ``pitch`` and ``yaw`` [rad]: its Z-Y-X Euler angles, unwrapped.
 * ArduPilot DataFlash (``.bin``): read with pymavlink's ``DFReader_binary``. A signal is
   ``MSG.Field``; time is the message's ``TimeUS`` field [µs] (the reader's message time when
@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +36,8 @@ FORMATS = {".csv": "csv", ".ulg": "ulog", ".bin": "dataflash"}
 #: derived ULog fields of a topic with a quaternion q[0..3] (e.g. vehicle_attitude.roll) [rad]
 EULER_FIELDS = ("roll", "pitch", "yaw")
 _US = 1e-6
+#: a ULog topic with its instance, ``topic[k]`` (``multi_id`` k)
+_INSTANCE = re.compile(r"(?P<topic>[^\[\]]+)\[(?P<instance>\d+)\]")
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,21 +174,39 @@ def _read_csv(file: Path, specs: list[SignalSpec]) -> dict[str, RawSignal]:
 
 def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     ULog = require("pyulog", "reading ULog files").ULog
-    topics = sorted({spec.group for spec in specs})
+    chosen = {spec.name: _ulog_instance(spec) for spec in specs}
+    topics = sorted({topic for topic, _ in chosen.values()})
     try:
         with contextlib.redirect_stdout(io.StringIO()):
             log = ULog(str(file), topics)
     except Exception as exc:  # pyulog raises bare exceptions of several types on bad files
         raise InputError(f"not a readable ULog file ({exc})", file=file) from None
-    datasets = {d.name: d for d in log.data_list if d.multi_id == 0}
+    datasets = {(d.name, d.multi_id): d for d in log.data_list}
     columns = {}
     for spec in specs:
-        dataset = datasets.get(spec.group)
+        topic, instance = chosen[spec.name]
+        dataset = datasets.get((topic, instance))
+        if dataset is None and (found := sorted(m for t, m in datasets if t == topic)):
+            raise InputError(
+                f"topic {topic!r} has no instance {instance}; instances: "
+                + ", ".join(map(str, found)),
+                file=file,
+                field=spec.name,
+            )
         data = None if dataset is None else {**dataset.data, **_euler_angles(dataset.data)}
         fields = None if data is None else [k for k in data if k != "timestamp"]
         _check_named(file, spec, "topic", fields, lambda: _ulog_topics(file))
         columns[spec.name] = (_US * data["timestamp"], data[spec.field])
     return columns
+
+
+def _ulog_instance(spec: SignalSpec) -> tuple[str, int]:
+    """The topic and instance (``multi_id``) of a ULog signal: ``topic`` is instance 0,
+    ``topic[k]`` instance ``k``."""
+    match = _INSTANCE.fullmatch(spec.group)
+    if match is None:
+        return spec.group, 0
+    return match["topic"], int(match["instance"])
 
 
 def _euler_angles(data: dict) -> dict[str, np.ndarray]:
@@ -268,11 +289,13 @@ def _check_named(file: Path, spec: SignalSpec, word: str, fields, available) -> 
 
 
 def _ulog_topics(file: Path) -> list[str]:
-    """Every topic with data in a ULog file (read again without a topic filter)."""
+    """Every topic with data in a ULog file (read again without a topic filter), its further
+    instances as ``topic[k]``."""
     from pyulog import ULog  # present: the file was read with it
 
     with contextlib.redirect_stdout(io.StringIO()):
-        return sorted({d.name for d in ULog(str(file)).data_list})
+        found = {(d.name, d.multi_id) for d in ULog(str(file)).data_list}
+    return [name if k == 0 else f"{name}[{k}]" for name, k in sorted(found)]
 
 
 def _frozen(array: np.ndarray) -> np.ndarray:
