@@ -10,7 +10,12 @@ Previous way, rebuilt here from the current code: every figure's SVG as matplotl
 walk over every artist of the figure), no decimation of long curves, data points as ``"."``
 markers (one SVG element each), the figures drawn one after the other in this process, and the
 PDF printed from the HTML with the figures inline (WeasyPrint styles every figure element as
-HTML).
+HTML) and the tables in the previous print layout (below).
+
+Previous table layout: the PDF of the current HTML without the print rules of
+``templates/print-tables.css`` (WeasyPrint's automatic table layout: every cell's content
+measured to size the columns) and with each ``<wbr>`` an element of its own (not
+:func:`hqcert.report.pdf.breaks_as_characters`).
 
 Current way: :func:`hqcert.report.write.render_html` (figures drawn in a process pool over the
 CPUs, :mod:`hqcert.report.drawing`) and :func:`hqcert.report.pdf.render_pdf`.
@@ -18,8 +23,10 @@ CPUs, :mod:`hqcert.report.drawing`) and :func:`hqcert.report.pdf.render_pdf`.
 Prints per way the figures' SVG elements and the wall time of ``render_html`` (figures and
 template) and of ``render_pdf``, best of ``--repeat`` runs each, interleaved, and the ratios;
 the CPU time of this process too (``time.process_time``: on a shared machine the wall time also
-counts the other processes, but the CPU time leaves out the figure workers); then the whole
-report stage (:func:`hqcert.report.write.render_outputs`: JSON, JUnit, PDF, HTML, CSV).
+counts the other processes, but the CPU time leaves out the figure workers); then the PDF of the
+current HTML in the previous table layout and in the current one (fixed layout, designed column
+widths), interleaved, with their ratio; then the whole report stage
+(:func:`hqcert.report.write.render_outputs`: JSON, JUnit, PDF, HTML, CSV).
 
 Run: ``python benchmarks/bench_report.py [--samples N] [--results FILE] [--repeat N]``.
 """
@@ -42,6 +49,7 @@ import numpy as np
 from hqcert.report import corridor_figures, figures, flight_figures, pdf, write
 
 _SVG = re.compile(r"<svg\b.*?</svg>", re.S)
+_PRINT_TABLES_CSS = (Path(write.__file__).parent / "templates" / "print-tables.css").read_text()
 
 
 def _previous_svg(fig) -> str:
@@ -66,6 +74,18 @@ def _markers(ax, x, y, color, *, label=None):
     ax.plot(x, y, ".", color=color, ms=2.5, label=label)
 
 
+def _previous_tables(html: str) -> str:
+    """The HTML as printed before: no print rules for the tables, ``<wbr>`` elements kept."""
+    return html.replace(_PRINT_TABLES_CSS, "")
+
+
+@contextlib.contextmanager
+def previous_tables():
+    """Print the tables of the report as before (see the module docstring)."""
+    with mock.patch.object(pdf, "breaks_as_characters", _previous_tables):
+        yield
+
+
 @contextlib.contextmanager
 def previous_way():
     """Draw and print the report as before (see the module docstring)."""
@@ -77,6 +97,7 @@ def previous_way():
         stack.enter_context(mock.patch.object(figures, "_points", _markers))
         stack.enter_context(mock.patch.dict(figures._RC, {"text.parse_math": True}))
         stack.enter_context(mock.patch.object(pdf, "figures_as_images", lambda html: html))
+        stack.enter_context(previous_tables())
         yield
 
 
@@ -117,6 +138,7 @@ def main() -> None:
     document = write._results_document(results)
     results_json = write._results_json(document)
     times = {way: {"html": [], "pdf": []} for way in ("previous", "current")}
+    tables = {"previous": [], "current": []}
     elements = {}
     for _ in range(args.repeat):
         for way in ("previous", "current"):
@@ -129,6 +151,10 @@ def main() -> None:
                 elements[way] = _elements(html)
                 seconds, _ = _time(pdf.render_pdf, html, results_json)
                 times[way]["pdf"].append(seconds)
+        for way in ("previous", "current"):
+            with previous_tables() if way == "previous" else contextlib.nullcontext():
+                seconds, _ = _time(pdf.render_pdf, html, results_json)
+            tables[way].append(seconds)
     print(f"{len(_SVG.findall(html))} figures, best of {args.repeat} runs each, interleaved")
     for k, clock in enumerate(("wall", "CPU")):
         best = {w: {part: min(t[k] for t in v) for part, v in p.items()} for w, p in times.items()}
@@ -145,6 +171,12 @@ def main() -> None:
         print(f"{clock}: html_speedup {ratio['html']:.2f} pdf_speedup {ratio['pdf']:.2f} ", end="")
         print(f"report_speedup {both:.2f}")
     print(f"elements_ratio {elements['previous'] / elements['current']:.2f}")
+    best = {way: [min(t[k] for t in v) for k in (0, 1)] for way, v in tables.items()}
+    print("PDF of the current HTML, previous table layout / fixed layout with designed widths:")
+    for k, clock in enumerate(("wall", "CPU")):
+        previous, current = best["previous"][k], best["current"][k]
+        print(f"{clock}: {previous:.2f} s / {current:.2f} s ", end="")
+        print(f"table_pdf_speedup {previous / current:.2f}")
     (wall, cpu), files = _time(write.render_outputs, results)
     print(f"report stage (render_outputs, {len(files)} files): {wall:.2f} s wall, {cpu:.2f} s CPU")
 

@@ -84,6 +84,18 @@ def figures_as_images(html: str) -> str:
     return _INLINE_SVG.sub(image, html)
 
 
+def breaks_as_characters(html: str) -> str:
+    """``html`` with each ``<wbr>`` written as the zero-width space WeasyPrint draws for it.
+
+    WeasyPrint gives a ``<wbr>`` a box of its own (``wbr::before { content: "\\200B" }``) and
+    does not go back across inline boxes to break there: a long id in a narrow column was cut
+    between two letters instead. As a character of the text the break is Pango's to take. The
+    page shows the same characters either way; the HTML keeps its ``<wbr>`` (a copied id has no
+    invisible character in it).
+    """
+    return html.replace("<wbr>", "\u200b")
+
+
 def _unique_associated_files(document, pdf) -> None:
     """WeasyPrint finisher: list each associated file once in the catalog's ``/AF`` array
     (the PDF/A-3 step of some WeasyPrint versions adds the embedded file twice)."""
@@ -120,7 +132,7 @@ def render_pdf(html: str, results_json: bytes, base_url: str | None = None) -> b
     weasyprint = _weasyprint()
     moment = source_date().replace(microsecond=0)
     fetcher = _offline_fetcher(weasyprint)
-    html_kwargs = {"string": figures_as_images(html), "base_url": base_url}
+    html_kwargs = {"string": breaks_as_characters(figures_as_images(html)), "base_url": base_url}
     if fetcher is not None:
         html_kwargs["url_fetcher"] = fetcher
     attachment = weasyprint.Attachment(
