@@ -79,6 +79,8 @@ def test_every_table_has_its_column_widths_within_the_page(report_html):
         group = re.match(r"\s*<colgroup>(.*?)</colgroup>", table, re.S)
         assert group, table[:200]
         cols = re.findall(r"<col( class=\"([\w-]+)\")?( span=\"(\d+)\")?>", group.group(1))
+        missing = {name for _, name, _, _ in cols if name and name not in widths}
+        assert not missing, f"no width rule in templates/print-tables.css for {missing}"
         given = [widths[name] for _, name, _, _ in cols if name]
         assert all(name or span for _, name, _, span in cols), group.group(0)
         assert sum(given) <= 100, group.group(0)

@@ -1,14 +1,15 @@
 """The PDF report: the HTML report printed by WeasyPrint as PDF/A-3b with ``results.json`` inside.
 
 The PDF is the same document as ``index.html`` (one template; its ``@media print`` rules set
-A4 pages and keep figures whole). ``results.json`` is embedded as an associated file
-(PDF/A-3 ``AFRelationship /Data``, MIME type ``application/json``), so the PDF carries the
-numbers it shows.
+A4 pages, keep figures whole and give every table fixed column widths). ``results.json`` is
+embedded as an associated file (PDF/A-3 ``AFRelationship /Data``, MIME type
+``application/json``), so the PDF carries the numbers it shows.
 
 Figures: the inline ``<svg>`` figures are handed to WeasyPrint as ``<img>`` elements with the
 same SVG as a ``data:`` URL (:func:`figures_as_images`). The drawing is the same; WeasyPrint then
 styles only the HTML elements, not every element of every figure (several seconds on a report
-with fifty figures).
+with fifty figures). Each ``<wbr>`` (a break opportunity in a long id) is handed over as the
+zero-width space WeasyPrint draws for it (:func:`breaks_as_characters`), so it breaks there.
 
 Reproducibility: with ``SOURCE_DATE_EPOCH`` set, the same HTML and JSON give the same PDF bytes.
 WeasyPrint's PDF identifier is the MD5 hash of the document's objects (no random part), the
