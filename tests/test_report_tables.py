@@ -122,3 +122,11 @@ def test_every_printed_table_is_laid_out_fixed_within_the_page(report_html):
     for name, layout, width, page_width in tables:
         assert layout == "fixed", name
         assert width <= page_width, name
+
+
+def test_the_bundled_report_tables_fit_their_columns():
+    """The bundled example's report (16 tables, its real ids, numbers and reasons)."""
+    from hqcert.assess.run import run_assessment
+    from hqcert.resources import example_plan
+
+    assert cell_problems(render_html(run_assessment(example_plan()))) == []
