@@ -7,8 +7,9 @@ converted to SI; the samples are not resampled (see :mod:`hqcert.flightdata.resa
   column, units in the header as ``name [unit]`` or in a ``<file>.yaml`` sidecar).
 * PX4 ULog (``.ulg``): read with pyulog. A signal is ``topic.field`` of the first instance
   (``multi_id`` 0) of the topic, or ``topic[k].field`` of its instance ``k``; time is the
-  message ``timestamp`` [µs] on the log's clock. A topic with a quaternion ``q[0..3]`` (``vehicle_attitude``) also has the derived fields
-  ``roll``, ``pitch`` and ``yaw`` [rad]: its Z-Y-X Euler angles, unwrapped.
+  message ``timestamp`` [µs] on the log's clock. A topic with a quaternion ``q[0..3]``
+  (``vehicle_attitude``) also has the derived fields ``roll``, ``pitch`` and ``yaw`` [rad]: its
+  Z-Y-X Euler angles, unwrapped.
 * ArduPilot DataFlash (``.bin``): read with pymavlink's ``DFReader_binary``. A signal is
   ``MSG.Field``; time is the message's ``TimeUS`` field [µs] (the reader's message time when
   the message has no ``TimeUS``).
