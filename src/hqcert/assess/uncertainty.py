@@ -79,6 +79,11 @@ class RunOptions:
     fly_beside: bool | None = None
     log: RunLog = dataclasses.field(default_factory=RunLog)
 
+    def where(self) -> dict:
+        """The ``executor``, ``scheduler`` and ``workers`` keywords of
+        :func:`hqcert.uncertainty.montecarlo.run` and ``stream``."""
+        return {"executor": self.executor, "scheduler": self.scheduler, "workers": self.workers}
+
 
 @dataclass(frozen=True)
 class CheckProbability:
@@ -277,9 +282,7 @@ def run_uncertainty(
                 study,
                 design,
                 batch_size=batch,
-                executor=options.executor,
-                scheduler=options.scheduler,
-                workers=options.workers,
+                **options.where(),
                 store=folder,
                 progress=functools.partial(options.log.bar, label=label),
                 consume=functools.partial(judge_batch, judges),
@@ -436,9 +439,7 @@ def _sampled_quickness(plan, aircraft, evidence, design, spec, options, *, fork:
                 study,
                 subset,
                 batch_size=batch,
-                executor=options.executor,
-                scheduler=options.scheduler,
-                workers=options.workers,
+                **options.where(),
                 store=store,
                 progress=progress,
             )
