@@ -189,17 +189,17 @@ def _plan_with_reference(tmp_path, reference) -> Path:
 def test_plan_reference_outside_its_folders_refused_without_echo(tmp_path, capsys):
     secret = tmp_path / "elsewhere" / "ref.yaml"
     secret.parent.mkdir()
-    secret.write_text("SECRET_VALUE: 42\n")
+    secret.write_text("SECRET_VALUE: qz-unechoed-value\n")
     plan = _plan_with_reference(tmp_path, "../elsewhere/ref.yaml")
     assert main(["fidelity", str(plan)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "fidelity.0.reference" in err
     assert "leaves the plan and model folders" in err and "--allow-path" in err
-    assert "42" not in err
+    assert "SECRET_VALUE" not in err and "qz-unechoed-value" not in err
     assert main(["--allow-path", str(secret.parent), "fidelity", str(plan)]) == 2
     err = capsys.readouterr().err  # now read: refused for what it holds, not where it is
     assert "leaves the plan" not in err and f"{secret}: snapshots: Field required" in err
-    assert "42" not in err
+    assert "SECRET_VALUE" not in err and "qz-unechoed-value" not in err
 
 
 def test_unwritable_output_folder_found_by_a_real_probe():
