@@ -8,7 +8,7 @@ import pytest
 from conftest import REFERENCE_MODEL
 from hqcert.dynamics.atmosphere import GRAVITY_M_S2
 from hqcert.dynamics.trim import TrimCondition, trim
-from hqcert.dynamics.vehicle import N_RIGID, build_vehicle, rotor_loads
+from hqcert.dynamics.vehicle import N_RIGID, build_vehicle, point_velocities, rotor_loads
 from hqcert.errors import AnalysisError, InputError
 from hqcert.model.aircraft import AircraftFile
 
@@ -83,9 +83,9 @@ def test_reverse_flow_loss_stated_for_the_table_is_what_blade_elements_give(airc
 def _rotor_forces(vehicle, velocity):
     n = vehicle.n_rotors
     omega = np.zeros((1, n))
-    force, moment, thrust = rotor_loads(
-        vehicle, np.asarray([velocity], float), np.zeros((1, 3)), omega, omega, None
-    )
+    motion = np.concatenate([np.asarray(velocity, float), np.zeros(3)])[None]
+    hubs = point_velocities(vehicle, motion).rotors
+    force, moment, thrust = rotor_loads(vehicle, hubs, np.zeros((1, 3)), omega, omega, None)
     return force[0], moment[0], thrust[0]
 
 

@@ -43,7 +43,7 @@ def test_stacked_surface_loads_equal_a_surface_by_surface_sum(n_samples):
     """All surfaces in one pass equal the sum of each surface alone (the set of one)."""
     from dataclasses import replace
 
-    from hqcert.dynamics.vehicle import build_vehicle, surface_loads
+    from hqcert.dynamics.vehicle import build_vehicle, point_velocities, surface_loads
     from hqcert.model.load import load_model
     from hqcert.resources import data_dir
 
@@ -52,11 +52,13 @@ def test_stacked_surface_loads_equal_a_surface_by_surface_sum(n_samples):
     velocity = rng.normal(size=(n_samples, 3)) * [20.0, 6.0, 6.0]
     rates = rng.normal(size=(n_samples, 3))
     deflection = rng.normal(size=(n_samples, len(vehicle.control_names))) * 0.2
-    force, moment = surface_loads(vehicle, velocity, rates, deflection)
-    parts = [
-        surface_loads(replace(vehicle, surfaces=(s,)), velocity, rates, deflection)
-        for s in vehicle.surfaces
-    ]
+    motion = np.hstack([velocity, rates])
+
+    def loads(v):
+        return surface_loads(v, point_velocities(v, motion).surfaces, rates, deflection)
+
+    force, moment = loads(vehicle)
+    parts = [loads(replace(vehicle, surfaces=(s,))) for s in vehicle.surfaces]
     assert len(parts) > 1
     np.testing.assert_allclose(force, sum(f for f, _ in parts), rtol=1e-12, atol=1e-9)
     np.testing.assert_allclose(moment, sum(m for _, m in parts), rtol=1e-12, atol=1e-9)

@@ -60,11 +60,10 @@ def allocate(vehicle: Vehicle, virtual: np.ndarray) -> np.ndarray:
 
 def _largest_fit(base, part, low, high) -> np.ndarray:
     """Largest k in [0, 1] per sample with low <= base + k part <= high for every rotor."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        room = np.where(
-            part > 0, (high - base) / part, np.where(part < 0, (low - base) / part, np.inf)
-        )
-    return np.clip(np.min(room, axis=1), 0.0, 1.0)
+    room = np.full(part.shape, np.inf)
+    np.divide(high - base, part, out=room, where=part > 0)
+    np.divide(low - base, part, out=room, where=part < 0)
+    return np.minimum(np.maximum(room.min(axis=1), 0.0), 1.0)
 
 
 @dataclass(frozen=True)
@@ -154,26 +153,24 @@ class ClosedLoopVehicle:
 
     # ------------------------------------------------------------ the system
     def _controller_inputs(self, u: np.ndarray, w: np.ndarray) -> np.ndarray:
-        return np.hstack([u[:, :4], w[:, : len(SENSED)]])
+        return np.concatenate([u[:, :4], w[:, : len(SENSED)]], axis=1)
 
     def delay_inputs(self, t: float, x: np.ndarray, u: np.ndarray, w: np.ndarray) -> np.ndarray:
         """Signals entering the delay lines: sensed deviations and controller commands."""
         sensed = sensed_signals(x[:, : self.n_vehicle]) - self._sensed0
         xk = x[:, self.n_vehicle :]
         commands = rows_times(xk, self._c_k) + rows_times(self._controller_inputs(u, w), self._d_k)
-        return np.hstack([sensed, commands])
+        return np.concatenate([sensed, commands], axis=1)
 
     def actuator_commands(self, x: np.ndarray, u: np.ndarray, w: np.ndarray):
         """Rotor-speed and pusher-speed commands (n_s, n_r), (n_s, n_p) [rad/s]."""
         veh = self.vehicle
         virtual = self.trim.virtual_n_nm + w[:, len(SENSED) :]
         thrust = allocate(veh, virtual)
-        omega_cmd = np.clip(np.sqrt(thrust / veh.thrust_constant_n_s2), *veh.omega_limits_rad_s())
-        push_cmd = np.clip(
-            self.trim.pusher_omega_rad_s + u[:, 4:5] / 100.0 * veh.pusher_omega_max_rad_s,
-            0.0,
-            veh.pusher_omega_max_rad_s,
-        )
+        low, high = veh.omega_limits_rad_s()
+        omega_cmd = np.minimum(np.maximum(np.sqrt(thrust / veh.thrust_constant_n_s2), low), high)
+        push = self.trim.pusher_omega_rad_s + u[:, 4:5] / 100.0 * veh.pusher_omega_max_rad_s
+        push_cmd = np.minimum(np.maximum(push, 0.0), veh.pusher_omega_max_rad_s)
         return omega_cmd, push_cmd
 
     def derivative(self, t: float, x: np.ndarray, u: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -192,4 +189,4 @@ class ClosedLoopVehicle:
         air = None if self.wind is None else self.wind.air_motion(t, xv)
         loads = total_loads(veh, xv, omega_dot, air)
         rigid = rigid_body_derivative(veh, xv, loads.force_n, loads.moment_nm)
-        return np.hstack([rigid, omega_dot, push_dot, xk_dot])
+        return np.concatenate([rigid, omega_dot, push_dot, xk_dot], axis=1)

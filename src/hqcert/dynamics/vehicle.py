@@ -219,6 +219,15 @@ class Vehicle:
         return point_transfer(self.pusher_position_m)
 
     @functools.cached_property
+    def point_matrix(self) -> np.ndarray:
+        """Matrix (3 k, 6) taking body (V, omega) to ``V + omega x r`` at every load point: the
+        rotor hubs, the pushers, then the surfaces' aerodynamic centres, x, y, z per point."""
+        transfers = [self.rotor_transfer, self.pusher_transfer]
+        if self.surface_set is not None:
+            transfers.append(self.surface_set.transfer)
+        return np.concatenate(transfers, axis=1).reshape(6, -1).T.copy()
+
+    @functools.cached_property
     def pusher_table(self) -> LinearRows:
         """ct and cp of every pusher versus its advance ratio."""
         return LinearRows(
@@ -512,14 +521,24 @@ def _surface(spec, table: dict[str, np.ndarray], cg: np.ndarray, controls) -> Su
 @dataclass(frozen=True)
 class Loads:
     """Forces [N] and moments about the CG [N m] in body axes, shape (n_s, 3) each, with the
-    per-rotor thrust (n_s, n_r) and the flow angles used (for outputs and checks)."""
+    per-rotor thrust (n_s, n_r) and the air-relative body velocity the loads saw (n_s, 3)
+    [m/s], whose flow angle and airspeed are there for outputs and checks."""
 
     force_n: np.ndarray
     moment_nm: np.ndarray
     rotor_thrust_n: np.ndarray
     pusher_thrust_n: np.ndarray
-    alpha_rad: np.ndarray
-    airspeed_m_s: np.ndarray
+    air_velocity_m_s: np.ndarray
+
+    @property
+    def alpha_rad(self) -> np.ndarray:
+        """Body angle of attack of the air-relative velocity (n_s,) [rad]."""
+        return np.arctan2(self.air_velocity_m_s[:, 2], self.air_velocity_m_s[:, 0])
+
+    @property
+    def airspeed_m_s(self) -> np.ndarray:
+        """Airspeed (n_s,) [m/s]."""
+        return np.linalg.norm(self.air_velocity_m_s, axis=1)
 
 
 def _columns(*columns: np.ndarray) -> np.ndarray:
@@ -553,36 +572,52 @@ def point_transfer(position_m: np.ndarray) -> np.ndarray:
     return m
 
 
-def _point_velocity(velocity: np.ndarray, rates: np.ndarray, transfer: np.ndarray):
-    """Components (n_s, k) of ``V + omega x r`` at the points of ``transfer`` (6, k, 3)."""
-    local = rows_times(np.hstack([velocity, rates]), transfer.reshape(6, -1).T)
-    return local[:, 0::3], local[:, 1::3], local[:, 2::3]
+@dataclass(frozen=True)
+class PointVelocities:
+    """Air-relative velocity components (n_s, k) [m/s] at the load points of a vehicle
+    (:attr:`Vehicle.point_matrix`), by group: lift-rotor hubs, pushers, surfaces."""
+
+    rotors: tuple[np.ndarray, np.ndarray, np.ndarray]
+    pushers: tuple[np.ndarray, np.ndarray, np.ndarray]
+    surfaces: tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def point_velocities(vehicle: Vehicle, motion: np.ndarray) -> PointVelocities:
+    """``V + omega x r`` at every load point, from body (V, omega) rows ``motion`` (n_s, 6)."""
+    local = rows_times(motion, vehicle.point_matrix)
+    u, v, w = local[:, 0::3], local[:, 1::3], local[:, 2::3]
+    n_r = vehicle.n_rotors
+    n_rp = n_r + vehicle.n_pushers
+    return PointVelocities(
+        (u[:, :n_r], v[:, :n_r], w[:, :n_r]),
+        (u[:, n_r:n_rp], v[:, n_r:n_rp], w[:, n_r:n_rp]),
+        (u[:, n_rp:], v[:, n_rp:], w[:, n_rp:]),
+    )
 
 
 def rotor_loads(
     vehicle: Vehicle,
-    velocity: np.ndarray,
-    rates: np.ndarray,
+    hubs: tuple[np.ndarray, np.ndarray, np.ndarray],
+    inertial_rates: np.ndarray,
     omega: np.ndarray,
     omega_dot: np.ndarray,
     delta_thrust_n: np.ndarray | None,
-    inertial_rates: np.ndarray | None = None,
 ):
     """Lift-rotor forces and moments.
 
     Parameters
     ----------
-    velocity, rates : (n_s, 3)
-        Air-relative body velocity [m/s] and body rates [rad/s].
-    inertial_rates : (n_s, 3), optional
-        Inertial body rates for the gyroscopic moment [rad/s]; default ``rates`` (calm air).
+    hubs : three (n_s, n_r)
+        Air-relative velocity components at the hubs [m/s] (:func:`point_velocities`).
+    inertial_rates : (n_s, 3)
+        Inertial body rates for the gyroscopic moment [rad/s].
     omega, omega_dot : (n_s, n_r)
         Rotor speeds [rad/s] and their rates [rad/s^2] (motor acceleration reaction).
     delta_thrust_n : (n_s, n_r) or None
         Interference thrust changes.
     """
     position = vehicle.rotor_position_m  # (n_r, 3)
-    hx, hy, hz = _point_velocity(velocity, rates, vehicle.rotor_transfer)  # hubs (n_s, n_r)
+    hx, hy, hz = hubs
     radius = vehicle.rotor_radius_m
     tip = np.maximum(omega, 1e-6) * radius  # ΩR
     rho = vehicle.density_kg_m3
@@ -622,19 +657,20 @@ def rotor_loads(
     mz = mz - (spin * (torque + inertia * omega_dot)).sum(axis=1)
     # gyroscopic moment -omega x (0, 0, H) of the spinning rotors
     momentum = (spin * inertia * omega).sum(axis=1)
-    body_rates = rates if inertial_rates is None else inertial_rates
     force = _columns(fx.sum(axis=1), fy.sum(axis=1), fz.sum(axis=1))
-    moment = _columns(mx - body_rates[:, 1] * momentum, my + body_rates[:, 0] * momentum, mz)
+    moment = _columns(
+        mx - inertial_rates[:, 1] * momentum, my + inertial_rates[:, 0] * momentum, mz
+    )
     return force, moment, thrust
 
 
-def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omega: np.ndarray):
-    """Pusher thrust along +x and torque reaction about x; returns (force, moment, thrust)."""
-    n_s = velocity.shape[0]
+def pusher_loads(vehicle: Vehicle, axial: np.ndarray, omega: np.ndarray):
+    """Pusher thrust along +x and torque reaction about x from the axial air-relative velocity
+    at the pushers ``axial`` (n_s, n_p) [m/s]; returns (force, moment, thrust)."""
+    n_s = axial.shape[0]
     if not vehicle.n_pushers:
         return np.zeros((n_s, 3)), np.zeros((n_s, 3)), np.zeros((n_s, 0))
     position = vehicle.pusher_position_m
-    axial = _point_velocity(velocity, rates, vehicle.pusher_transfer)[0]
     rev_s = np.maximum(omega, 0.0) / (2 * np.pi)
     d = vehicle.pusher_diameter_m
     coefficients = vehicle.pusher_table(axial / np.maximum(rev_s * d, 1e-9))  # ct, cp
@@ -653,11 +689,13 @@ def pusher_loads(vehicle: Vehicle, velocity: np.ndarray, rates: np.ndarray, omeg
 
 def surface_loads(
     vehicle: Vehicle,
-    velocity: np.ndarray,
+    local: tuple[np.ndarray, np.ndarray, np.ndarray],
     rates: np.ndarray,
     deflection_rad: np.ndarray | None = None,
 ):
-    """Aerodynamic loads of every surface from its coefficient table (and derivatives).
+    """Aerodynamic loads of every surface from its coefficient table (and derivatives), from the
+    air-relative velocity components at the surfaces ``local`` (three (n_s, n_surf) [m/s],
+    :func:`point_velocities`) and the air-relative body rates ``rates`` (n_s, 3) [rad/s].
 
     All surfaces are evaluated together (arrays over samples x surfaces, see
     :class:`SurfaceSet`). A horizontal surface's angle of attack is that of the flow in the
@@ -669,12 +707,12 @@ def surface_loads(
     vehicle's trim deflections.
     """
     deflection = vehicle.deflection_rad if deflection_rad is None else deflection_rad
-    n_s = velocity.shape[0]
+    n_s = rates.shape[0]
     s = vehicle.surface_set
     if s is None:
         return np.zeros((n_s, 3)), np.zeros((n_s, 3))
     rho = vehicle.density_kg_m3
-    lu, lv, lw = _point_velocity(velocity, rates, s.transfer)  # (n_s, n_surf)
+    lu, lv, lw = local  # (n_s, n_surf)
     normal = np.where(s.vertical, lv, lw)
     speed_sq = lu**2 + normal**2
     speed = np.sqrt(speed_sq)
@@ -735,8 +773,8 @@ def interference_loads(vehicle: Vehicle, velocity: np.ndarray):
     force[:, 0] = lift * np.sin(alpha)
     force[:, 2] = -lift * np.cos(alpha)
     if "rotors" in vehicle.interference:
-        delta_thrust = np.column_stack(
-            [value[("rotors", f"delta_thrust_{name}_n")] for name in vehicle.rotor_names]
+        delta_thrust = _columns(
+            *(value[("rotors", f"delta_thrust_{name}_n")] for name in vehicle.rotor_names)
         )
     return force, moment, delta_thrust
 
@@ -756,32 +794,20 @@ def total_loads(
     rotation in body axes: every aerodynamic load then sees ``V - V_w`` and ``omega - omega_w``
     (flow angles and airspeed in the result too); the gyroscopic moments keep the inertial rates.
     """
-    velocity, rates = x[:, 0:3], x[:, 3:6]
-    inertial_rates = rates
+    motion = x[:, 0:6].copy()  # (V, omega), air-relative
     if air is not None:
-        velocity = velocity - air.velocity_m_s
+        motion[:, 0:3] -= air.velocity_m_s
         if air.rates_rad_s is not None:
-            rates = rates - air.rates_rad_s
+            motion[:, 3:6] -= air.rates_rad_s
+    velocity, rates = motion[:, 0:3], motion[:, 3:6]
+    points = point_velocities(vehicle, motion)
     f_i, m_i, delta_thrust = interference_loads(vehicle, velocity)
     f_r, m_r, thrust = rotor_loads(
-        vehicle,
-        velocity,
-        rates,
-        x[:, vehicle.rotor_slice],
-        omega_dot,
-        delta_thrust,
-        inertial_rates=inertial_rates,
+        vehicle, points.rotors, x[:, 3:6], x[:, vehicle.rotor_slice], omega_dot, delta_thrust
     )
-    f_p, m_p, push = pusher_loads(vehicle, velocity, rates, x[:, vehicle.pusher_slice])
-    f_s, m_s = surface_loads(vehicle, velocity, rates, deflection_rad)
-    return Loads(
-        f_i + f_r + f_p + f_s,
-        m_i + m_r + m_p + m_s,
-        thrust,
-        push,
-        np.arctan2(velocity[:, 2], velocity[:, 0]),
-        np.linalg.norm(velocity, axis=1),
-    )
+    f_p, m_p, push = pusher_loads(vehicle, points.pushers[0], x[:, vehicle.pusher_slice])
+    f_s, m_s = surface_loads(vehicle, points.surfaces, rates, deflection_rad)
+    return Loads(f_i + f_r + f_p + f_s, m_i + m_r + m_p + m_s, thrust, push, velocity)
 
 
 # ----------------------------------------------------------------------------- rigid body
