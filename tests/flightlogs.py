@@ -65,10 +65,12 @@ def write_ulog(path: Path, topics: dict, *, start_us: int = 0, interleave: bool 
     return path
 
 
-_DF_TYPES = {"Q": 8, "f": 4, "B": 1, "I": 4, "d": 8}
+_DF_TYPES = {"Q": 8, "f": 4, "B": 1, "I": 4, "d": 8, "N": 16}
+_DF_STRUCT = {"N": "16s"}
+_FMTU = ("QBNN", ["TimeUS", "FmtType", "UnitIds", "MultIds"])
 
 
-def write_dataflash(path: Path, messages: dict) -> Path:
+def write_dataflash(path: Path, messages: dict, *, instances: dict | None = None) -> Path:
     """Write a DataFlash ``.bin`` log.
 
     Parameters
@@ -76,12 +78,29 @@ def write_dataflash(path: Path, messages: dict) -> Path:
     path : Path
     messages : dict
         ``name -> (format, columns, rows)``: ``format`` the format characters (``Q`` uint64,
-        ``f`` float, ``B`` uint8, ``I`` uint32, ``d`` double), ``columns`` the field names,
-        ``rows`` a dict of equal-length arrays with every column; ``TimeUS`` [µs] orders them.
+        ``f`` float, ``B`` uint8, ``I`` uint32, ``d`` double, ``N`` char[16]), ``columns`` the
+        field names, ``rows`` a dict of equal-length arrays with every column; ``TimeUS`` [µs]
+        orders them.
+    instances : dict, optional
+        ``name -> column``: the instance field of a message logged by several instances, marked
+        ``#`` in an ``FMTU`` record (its unit string; ``-`` for the other columns).
     """
+    messages = dict(messages)
+    type_ids = {name: k for k, name in enumerate(messages, start=129)}
+    if instances:
+        fmtu_rows = {"TimeUS": [], "FmtType": [], "UnitIds": [], "MultIds": []}
+        for name, column in instances.items():
+            columns = messages[name][1]
+            fmtu_rows["TimeUS"].append(0)
+            fmtu_rows["FmtType"].append(type_ids[name])
+            fmtu_rows["UnitIds"].append("".join("#" if c == column else "-" for c in columns))
+            fmtu_rows["MultIds"].append("-" * len(columns))
+        messages["FMTU"] = (*_FMTU, fmtu_rows)
+        type_ids["FMTU"] = 129 + len(type_ids)
     out = bytearray()
     records = []
-    for type_id, (name, (fmt, columns, rows)) in enumerate(messages.items(), start=129):
+    for name, (fmt, columns, rows) in messages.items():
+        type_id = type_ids[name]
         length = 3 + sum(_DF_TYPES[c] for c in fmt)
         out += struct.pack(
             "<BBBBB4s16s64s",
@@ -96,17 +115,21 @@ def write_dataflash(path: Path, messages: dict) -> Path:
         )
         n = len(rows[columns[0]])
         for k in range(n):
-            values = [
-                int(rows[c][k]) if f in "QBI" else float(rows[c][k])
-                for f, c in zip(fmt, columns, strict=True)
-            ]
-            body = struct.pack("<BBB" + fmt, 0xA3, 0x95, type_id, *values)
+            values = [_df_value(f, rows[c][k]) for f, c in zip(fmt, columns, strict=True)]
+            packing = "<BBB" + "".join(_DF_STRUCT.get(f, f) for f in fmt)
+            body = struct.pack(packing, 0xA3, 0x95, type_id, *values)
             records.append((float(rows["TimeUS"][k]) if "TimeUS" in rows else k, type_id, body))
     records.sort(key=lambda r: (r[0], r[1]))
     for _, _, body in records:
         out += body
     path.write_bytes(bytes(out))
     return path
+
+
+def _df_value(kind: str, value):
+    if kind == "N":
+        return str(value).encode()
+    return int(value) if kind in "QBI" else float(value)
 
 
 def microseconds(time_s) -> np.ndarray:

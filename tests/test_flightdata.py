@@ -398,6 +398,42 @@ def test_ulog_instances_are_read_apart_by_their_multi_id(tmp_path):
         load_record(path, ["sensor_accel.x:m/s"], trim="none")
 
 
+def test_dataflash_instances_are_read_apart_by_their_instance_field(tmp_path):
+    """Two IMUs logged as instances 0 and 1 of one message (field ``I``, marked ``#`` in the
+    log's FMTU units), interleaved at different rates: ``IMU.GyrX`` reads instance 0,
+    ``IMU[1].GyrX`` instance 1, each with its own times; a missing instance names those there
+    are, and an instance of a message that has none is refused."""
+    t0, t1 = np.arange(0.0, 2.0, 0.004), np.arange(0.001, 2.0, 0.005)
+    times = np.concatenate([t0, t1])
+    order = np.argsort(times, kind="stable")
+    rows = {
+        "TimeUS": microseconds(times[order]),
+        "I": np.concatenate([np.zeros(t0.size), np.ones(t1.size)])[order],
+        "GyrX": np.concatenate([np.sin(t0), 2.0 + t1])[order],
+    }
+    rate = {"TimeUS": microseconds(t0), "R": np.zeros(t0.size)}
+    messages = {
+        "IMU": ("QBf", ["TimeUS", "I", "GyrX"], rows),
+        "RATE": ("Qf", ["TimeUS", "R"], rate),
+    }
+    path = write_dataflash(tmp_path / "imus.bin", messages, instances={"IMU": "I"})
+    first = load_record(path, ["IMU.GyrX:rad/s"], trim="none")
+    second = load_record(path, ["IMU[1].GyrX:rad/s"], trim="none")
+    assert np.allclose(first.time_s, t0) and np.allclose(second.time_s, t1)
+    assert np.allclose(first.signals["IMU.GyrX"], np.sin(t0), atol=1e-6)
+    assert np.allclose(second.signals["IMU[1].GyrX"], 2.0 + t1, atol=1e-6)
+    with pytest.raises(InputError, match=r"message 'IMU' has no instance 2; instances: 0, 1"):
+        load_record(path, ["IMU[2].GyrX:rad/s"], trim="none")
+    with pytest.raises(InputError, match=r"'RATE' is not logged by instances.*RATE\.R"):
+        load_record(path, ["RATE[1].R:deg/s"], trim="none")
+    with pytest.raises(InputError, match=r"message 'IMU' has no field 'GyrY'"):
+        load_record(path, ["IMU[1].GyrY:rad/s"], trim="none")
+    # without the FMTU mark the instances interleave in one series: refused, not mixed
+    unmarked = write_dataflash(tmp_path / "unmarked.bin", messages)
+    with pytest.raises(InputError, match="time not monotonic"):
+        load_record(unmarked, ["IMU.GyrX:rad/s"], trim="none")
+
+
 def test_ulog_attitude_angles_from_the_quaternion(tmp_path):
     """vehicle_attitude.roll/pitch/yaw derived from q: the Z-Y-X angles a quaternion was built
     from (scipy's rotation as the second method), yaw continuous through ±180 deg."""

@@ -12,7 +12,9 @@ converted to SI; the samples are not resampled (see :mod:`hqcert.flightdata.resa
   Z-Y-X Euler angles, unwrapped.
 * ArduPilot DataFlash (``.bin``): read with pymavlink's ``DFReader_binary``. A signal is
   ``MSG.Field``; time is the message's ``TimeUS`` field [µs] (the reader's message time when
-  the message has no ``TimeUS``).
+  the message has no ``TimeUS``). A message logged by several instances (its instance field,
+  e.g. ``I`` of ``IMU``, marked ``#`` in the log's ``FMTU`` units) is read by instance:
+  ``MSG.Field`` is instance 0, ``MSG[k].Field`` instance ``k``.
 
 pyulog and pymavlink are the optional extra ``logs`` (:func:`hqcert.extras.require` names it).
 """
@@ -37,7 +39,8 @@ FORMATS = {".csv": "csv", ".ulg": "ulog", ".bin": "dataflash"}
 #: derived ULog fields of a topic with a quaternion q[0..3] (e.g. vehicle_attitude.roll) [rad]
 EULER_FIELDS = ("roll", "pitch", "yaw")
 _US = 1e-6
-#: a ULog topic with its instance, ``topic[k]`` (``multi_id`` k)
+#: a ULog topic or DataFlash message with its instance, ``topic[k]`` (``multi_id`` k, or the
+#: value k of the message's instance field)
 _INSTANCE = re.compile(r"(?P<topic>[^\[\]]+)\[(?P<instance>\d+)\]")
 
 
@@ -175,7 +178,7 @@ def _read_csv(file: Path, specs: list[SignalSpec]) -> dict[str, RawSignal]:
 
 def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     ULog = require("pyulog", "reading ULog files").ULog
-    chosen = {spec.name: _ulog_instance(spec) for spec in specs}
+    chosen = {spec.name: _instance(spec) for spec in specs}
     topics = sorted({topic for topic, _ in chosen.values()})
     try:
         with contextlib.redirect_stdout(io.StringIO()):
@@ -196,13 +199,13 @@ def _read_ulog(file: Path, specs: list[SignalSpec]) -> dict[str, tuple[np.ndarra
             )
         data = None if dataset is None else {**dataset.data, **_euler_angles(dataset.data)}
         fields = None if data is None else [k for k in data if k != "timestamp"]
-        _check_named(file, spec, "topic", fields, lambda: _ulog_topics(file))
+        _check_named(file, spec, "topic", topic, fields, lambda: _ulog_topics(file))
         columns[spec.name] = (_US * data["timestamp"], data[spec.field])
     return columns
 
 
-def _ulog_instance(spec: SignalSpec) -> tuple[str, int]:
-    """The topic and instance (``multi_id``) of a ULog signal: ``topic`` is instance 0,
+def _instance(spec: SignalSpec) -> tuple[str, int]:
+    """The topic (message) and instance of a ULog (DataFlash) signal: ``topic`` is instance 0,
     ``topic[k]`` instance ``k``."""
     match = _INSTANCE.fullmatch(spec.group)
     if match is None:
@@ -235,12 +238,21 @@ def _read_dataflash(
             log = DFReader_binary(str(file), zero_time_base=True)
     except Exception as exc:  # pymavlink raises bare exceptions of several types on bad files
         raise InputError(f"not a readable DataFlash log ({exc})", file=file) from None
-    messages = sorted({spec.group for spec in specs})
+    chosen = {spec.name: _instance(spec) for spec in specs}
+    messages = sorted({message for message, _ in chosen.values()})
     known = {fmt.name: fmt for fmt in log.formats.values() if fmt.name != "FMT"}
     for spec in specs:
-        fmt = known.get(spec.group)
+        message, instance = chosen[spec.name]
+        fmt = known.get(message)
         fields = None if fmt is None else [c for c in fmt.columns if c != "TimeUS"]
-        _check_named(file, spec, "message", fields, lambda: sorted(known))
+        _check_named(file, spec, "message", message, fields, lambda: sorted(known))
+        if _INSTANCE.fullmatch(spec.group) and fmt.instance_field is None:
+            raise InputError(
+                f"message {message!r} is not logged by instances (no instance field in the "
+                f"log's FMTU units); read it as {message}.{spec.field}",
+                file=file,
+                field=spec.name,
+            )
     rows: dict[str, list[tuple[float, dict]]] = {name: [] for name in messages}
     while True:
         try:
@@ -257,11 +269,23 @@ def _read_dataflash(
         rows[message.get_type()].append((time_s, values))
     columns = {}
     for spec in specs:
-        found = rows[spec.group]
+        message, instance = chosen[spec.name]
+        found = rows[message]
         if not found:
             raise InputError(
-                f"message {spec.group!r} is defined but never logged", file=file, field=spec.name
+                f"message {message!r} is defined but never logged", file=file, field=spec.name
             )
+        key = known[message].instance_field
+        if key is not None:
+            logged = sorted({int(v[key]) for _, v in found})
+            found = [(t, v) for t, v in found if int(v[key]) == instance]
+            if not found:
+                raise InputError(
+                    f"message {message!r} has no instance {instance}; instances: "
+                    f"{', '.join(map(str, logged))}",
+                    file=file,
+                    field=spec.name,
+                )
         columns[spec.name] = (
             np.array([t for t, _ in found]),
             np.array([v[spec.field] for _, v in found], dtype=float),
@@ -269,21 +293,21 @@ def _read_dataflash(
     return columns
 
 
-def _check_named(file: Path, spec: SignalSpec, word: str, fields, available) -> None:
+def _check_named(file: Path, spec: SignalSpec, word: str, group: str, fields, available) -> None:
     """InputError naming the log, the topic/message and the field when either is missing.
 
-    ``fields`` are the fields of ``spec.group`` (None when the group is not in the log);
-    ``available()`` lists the groups that are.
+    ``fields`` are the fields of ``group``, the topic or message of ``spec`` without its
+    instance (None when the group is not in the log); ``available()`` lists the groups that are.
     """
     if fields is None:
         raise InputError(
-            f"no {word} {spec.group!r} in the log; {word}s: {', '.join(available()) or 'none'}",
+            f"no {word} {group!r} in the log; {word}s: {', '.join(available()) or 'none'}",
             file=file,
             field=spec.name,
         )
     if spec.field not in fields:
         raise InputError(
-            f"{word} {spec.group!r} has no field {spec.field!r}; fields: {', '.join(fields)}",
+            f"{word} {group!r} has no field {spec.field!r}; fields: {', '.join(fields)}",
             file=file,
             field=spec.name,
         )

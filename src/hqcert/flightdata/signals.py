@@ -23,7 +23,8 @@ class SignalSpec:
     Attributes
     ----------
     name : str
-        Name in the log: CSV column, ULog ``topic.field`` or DataFlash ``MSG.Field``.
+        Name in the log: CSV column, ULog ``topic.field`` or DataFlash ``MSG.Field``, with the
+        instance of a multi-instance topic or message as ``topic[k].field``, ``MSG[k].Field``.
     unit : str or None
         Unit of the values in the log (a key of ``UNITS``); None to take the CSV header's.
     """
@@ -33,7 +34,8 @@ class SignalSpec:
 
     @property
     def group(self) -> str:
-        """ULog topic or DataFlash message: the part of ``name`` before the first dot."""
+        """ULog topic or DataFlash message, with its instance if given (``topic[k]``): the part
+        of ``name`` before the first dot."""
         return self.name.split(".", 1)[0]
 
     @property
