@@ -374,6 +374,18 @@ def test_several_outputs_give_a_simo_result(roll_record, tmp_path, capsys):
     assert "must contain {output}" in capsys.readouterr().err
 
 
+def _two_instances_apart(path, word: str, group: str, field: str, t0, t1) -> None:
+    """Instance 0 (``group.field``, sin t at ``t0``) and instance 1 (``group[1].field``, 2 + t
+    at ``t1``) of a log read apart, each with its own times; instance 2 refused, naming 0, 1."""
+    first = load_record(path, [f"{group}.{field}:rad/s"], trim="none")
+    second = load_record(path, [f"{group}[1].{field}:rad/s"], trim="none")
+    assert np.allclose(first.time_s, t0) and np.allclose(second.time_s, t1)
+    assert np.allclose(first.signals[f"{group}.{field}"], np.sin(t0), atol=1e-6)
+    assert np.allclose(second.signals[f"{group}[1].{field}"], 2.0 + t1, atol=1e-6)
+    with pytest.raises(InputError, match=rf"{word} '{group}' has no instance 2; instances: 0, 1"):
+        load_record(path, [f"{group}[2].{field}:rad/s"], trim="none")
+
+
 def test_ulog_instances_are_read_apart_by_their_multi_id(tmp_path):
     """Two gyros logged as instances 0 and 1 of one topic (different rates and values):
     ``topic.field`` reads instance 0, ``topic[1].field`` instance 1, each with its own times;
@@ -387,13 +399,7 @@ def test_ulog_instances_are_read_apart_by_their_multi_id(tmp_path):
             ("sensor_gyro", 1): (fields, {"timestamp": microseconds(t1), "x": 2.0 + t1}),
         },
     )
-    first = load_record(path, ["sensor_gyro.x:rad/s"], trim="none")
-    second = load_record(path, ["sensor_gyro[1].x:rad/s"], trim="none")
-    assert np.allclose(first.time_s, t0) and np.allclose(second.time_s, t1)
-    assert np.allclose(first.signals["sensor_gyro.x"], np.sin(t0), atol=1e-6)
-    assert np.allclose(second.signals["sensor_gyro[1].x"], 2.0 + t1, atol=1e-6)
-    with pytest.raises(InputError, match=r"topic 'sensor_gyro' has no instance 2; instances: 0, 1"):
-        load_record(path, ["sensor_gyro[2].x:rad/s"], trim="none")
+    _two_instances_apart(path, "topic", "sensor_gyro", "x", t0, t1)
     with pytest.raises(InputError, match=r"topics: sensor_gyro, sensor_gyro\[1\]"):
         load_record(path, ["sensor_accel.x:m/s"], trim="none")
 
@@ -417,13 +423,7 @@ def test_dataflash_instances_are_read_apart_by_their_instance_field(tmp_path):
         "RATE": ("Qf", ["TimeUS", "R"], rate),
     }
     path = write_dataflash(tmp_path / "imus.bin", messages, instances={"IMU": "I"})
-    first = load_record(path, ["IMU.GyrX:rad/s"], trim="none")
-    second = load_record(path, ["IMU[1].GyrX:rad/s"], trim="none")
-    assert np.allclose(first.time_s, t0) and np.allclose(second.time_s, t1)
-    assert np.allclose(first.signals["IMU.GyrX"], np.sin(t0), atol=1e-6)
-    assert np.allclose(second.signals["IMU[1].GyrX"], 2.0 + t1, atol=1e-6)
-    with pytest.raises(InputError, match=r"message 'IMU' has no instance 2; instances: 0, 1"):
-        load_record(path, ["IMU[2].GyrX:rad/s"], trim="none")
+    _two_instances_apart(path, "message", "IMU", "GyrX", t0, t1)
     with pytest.raises(InputError, match=r"'RATE' is not logged by instances.*RATE\.R"):
         load_record(path, ["RATE[1].R:deg/s"], trim="none")
     with pytest.raises(InputError, match=r"message 'IMU' has no field 'GyrY'"):
